@@ -1,0 +1,110 @@
+"""Drag on a cylinder translating obliquely through a Herschel-Bulkley fluid.
+
+``solve_cylinder`` is the one entry point; each method lives in its own
+module and exposes ``solve(n, Bi, delta, *, resolution, tol, warm_start)``
+for ``0 <= delta <= pi/2``. Other angles follow from the symmetries of the
+problem (App. A.1): x -> -x maps delta -> -delta and z -> -z maps
+delta -> pi - delta.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+
+import numpy as np
+
+from vpswim._checks import ParameterError, require_choice, require_range
+from vpswim.cylinder.solution import CylinderSolution
+
+#: Method name -> module implementing it.
+METHODS: dict[str, str] = {
+    "alg2": "vpswim.cylinder.alg2",
+    "conic": "vpswim.cylinder.conic",
+}
+DEFAULT_METHOD = "alg2"
+N_RANGE = (0.2, 3.0)
+BI_RANGE = (0.0, 2.0**16)
+
+
+def solve_cylinder(
+    n: float,
+    Bi: float,
+    delta: float,
+    *,
+    method: str = DEFAULT_METHOD,
+    resolution: str | int = "default",
+    tol: float | None = None,
+    warm_start: CylinderSolution | None = None,
+) -> CylinderSolution:
+    """Solve (A1)-(A6) for the flow and drag (Fx, Fz) at (n, Bi, delta).
+
+    Parameters
+    ----------
+    n
+        Power-law index, in [0.2, 3].
+    Bi
+        Bingham number (2.6), in (0, 65536].
+    delta
+        Angle between the motion and the axis (radians), any real value.
+    method
+        One of :data:`METHODS`.
+    resolution
+        A preset name of the method (``"coarse"``, ``"default"``, ``"paper"``)
+        or an integer base resolution.
+    tol
+        Convergence tolerance (method default if ``None``).
+    warm_start
+        A neighbouring solution to start from (same method).
+
+    Returns
+    -------
+    CylinderSolution
+        Forces, evidence of convergence and fields; for delta outside
+        [0, pi/2] the reduced-angle solution mapped back by symmetry.
+    """
+    n = require_range("n", n, *N_RANGE)
+    Bi = require_range("Bi", Bi, BI_RANGE[0], BI_RANGE[1], lo_open=True)
+    delta = require_range("delta", delta)
+    require_choice("method", method, tuple(METHODS))
+    sx = 1.0 if math.sin(delta) >= 0 else -1.0
+    sz = 1.0 if math.cos(delta) >= -1e-300 else -1.0
+    reduced = math.asin(min(1.0, abs(math.sin(delta))))
+    module = importlib.import_module(METHODS[method])
+    try:
+        sol = module.solve(n, Bi, reduced, resolution=resolution, tol=tol, warm_start=warm_start)
+    except ParameterError:
+        raise
+    return _map_back(sol, delta, sx, sz)
+
+
+def _map_back(sol: CylinderSolution, delta: float, sx: float, sz: float) -> CylinderSolution:
+    """Apply x -> -x (sx < 0) and z -> -z (sz < 0) to a reduced-angle solution."""
+    if sx > 0 and sz > 0:
+        return sol
+    u, v, w = sol.u, sol.v, sol.w
+    if sx < 0:  # theta -> pi - theta, u_theta changes sign
+        u, v, w = u[:, ::-1], -v[:, ::-1], w[:, ::-1]
+        r_y = sol.r_yield[::-1]
+        gd, tau = sol.gammadot[:, ::-1], sol.tau[:, ::-1]
+    else:
+        r_y, gd, tau = sol.r_yield, sol.gammadot, sol.tau
+    if sz < 0:
+        w = -w
+    return CylinderSolution(
+        **{
+            **sol.__dict__,
+            "delta": delta,
+            "Fx": sx * sol.Fx,
+            "Fz": sz * sol.Fz,
+            "u": u,
+            "v": v,
+            "w": w,
+            "gammadot": gd,
+            "tau": tau,
+            "r_yield": np.asarray(r_y),
+        }
+    )
+
+
+__all__ = ["CylinderSolution", "solve_cylinder", "METHODS", "DEFAULT_METHOD"]
