@@ -1,0 +1,145 @@
+"""The ``vpswim`` command: ``vpswim swim`` and ``vpswim cylinder``.
+
+Bad input exits with status 2 and one line naming the argument and its
+allowed range; ``--json`` prints one JSON object on one line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from vpswim._checks import ParameterError, require_choice, require_range
+
+WAVEFORMS = ("sine", "sawtooth", "square")
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are one line and exit status 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise ParameterError(message)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="vpswim", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    s = sub.add_parser("swim", help="swimming speed, power and efficiency of a waving filament")
+    s.add_argument("--waveform", default="sine", help="sine | sawtooth | square")
+    s.add_argument("--sharpness", type=float, default=None, help="ς of the square wave (3.14)")
+    s.add_argument("--a", type=float, required=True, help="amplitude / wavelength, > 0")
+    s.add_argument("--n", type=float, default=1.0, help="power-law index, > 0")
+    s.add_argument("--Bs", type=float, default=0.0, help="swimmer Bingham number (2.11), >= 0")
+    s.add_argument("--forces", default="newtonian", help="newtonian | PATH.nc (a force table)")
+    s.add_argument("--json", action="store_true", help="one JSON object on one line")
+
+    c = sub.add_parser("cylinder", help="drag on a cylinder moving at angle delta to its axis")
+    c.add_argument("--n", type=float, required=True, help="power-law index")
+    c.add_argument("--Bi", type=float, required=True, help="Bingham number (2.6), > 0")
+    c.add_argument("--delta", type=float, required=True, help="motion angle to the axis (rad)")
+    c.add_argument("--method", default=None, help="solver method")
+    c.add_argument("--resolution", default="default", help="preset name or integer")
+    c.add_argument("--tol", type=float, default=None, help="convergence tolerance")
+    c.add_argument("--json", action="store_true", help="one JSON object on one line")
+    c.add_argument("--fields", default=None, help="write the fields to this NetCDF file")
+    return p
+
+
+def _force_law(spec: str, n: float, B_s: float):
+    """The force law named on the command line: ``newtonian`` or a table path."""
+    from vpswim.forcelaw import NewtonianLaw
+
+    if spec == "newtonian":
+        if n != 1.0:
+            raise ParameterError(f"--n must be 1 with --forces newtonian (2.7); got {n:g}")
+        return NewtonianLaw()
+    from vpswim.table import ForceTable, TableError
+
+    path = Path(spec)
+    if not path.is_file():
+        raise ParameterError(f"--forces must be 'newtonian' or a table file; got {spec!r}")
+    try:
+        return ForceTable.from_netcdf(path)
+    except (TableError, OSError, ValueError) as exc:
+        raise ParameterError(f"--forces {spec}: not a vpswim force table ({exc})") from None
+
+
+def _swim(args: argparse.Namespace) -> dict:
+    from vpswim import asymptotics
+    from vpswim.swimmer import swim
+    from vpswim.waveforms import make_waveform
+
+    a = require_range("--a", args.a, 0.0, None, lo_open=True)
+    n = require_range("--n", args.n, 0.0, None, lo_open=True)
+    B_s = require_range("--Bs", args.Bs, 0.0)
+    require_choice("--waveform", args.waveform, WAVEFORMS)
+    params = {}
+    if args.waveform == "square":
+        params["sharpness"] = require_range(
+            "--sharpness", 2.0 if args.sharpness is None else args.sharpness, 0.0, None,
+            lo_open=True,
+        )
+    waveform = make_waveform(args.waveform, a, **params)
+    law = _force_law(args.forces, n, B_s)
+    res = swim(waveform, n, B_s, law)
+    out = {"W_s": res.W_s, "P": res.P, "eta": res.eta, "Q": res.Q, "converged": bool(res.converged)}
+    out.update(asymptotics.swimmer.regime_hints(waveform, n, B_s))
+    return out
+
+
+def _cylinder(args: argparse.Namespace) -> dict:
+    from vpswim.cylinder import DEFAULT_METHOD, solve_cylinder
+
+    resolution: str | int = args.resolution
+    if isinstance(resolution, str) and resolution.isdigit():
+        resolution = int(resolution)
+    if args.tol is not None:
+        require_range("--tol", args.tol, 0.0, 1.0, lo_open=True, hi_open=True)
+    try:
+        sol = solve_cylinder(
+            args.n, args.Bi, args.delta, method=args.method or DEFAULT_METHOD,
+            resolution=resolution, tol=args.tol,
+        )
+    except ParameterError as exc:
+        msg = str(exc)
+        raise ParameterError(msg if msg.startswith("--") else "--" + msg) from None
+    if args.fields:
+        from vpswim.io import write_netcdf_atomic
+        from vpswim.table import fields_record
+
+        write_netcdf_atomic(fields_record(sol), args.fields)
+    return sol.summary()
+
+
+def _print(result: dict, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(result, separators=(",", ":"), default=_jsonable))
+        return
+    for key, value in result.items():
+        print(f"{key:>12s}  {value:.8g}" if isinstance(value, float) else f"{key:>12s}  {value}")
+
+
+def _jsonable(x):
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    try:
+        return x.item()
+    except AttributeError:
+        return str(x)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line; return the exit status."""
+    try:
+        args = _parser().parse_args(argv)
+        result = _swim(args) if args.command == "swim" else _cylinder(args)
+    except ParameterError as exc:
+        print(f"vpswim: error: {exc}", file=sys.stderr)
+        return 2
+    _print(result, args.json)
+    return 0
