@@ -1,0 +1,306 @@
+"""Force balance of the swimming filament (§2.2): W_s from (2.19), P (2.20), eta (2.21).
+
+``swim`` solves one swimmer with Brent's method; ``sweep`` solves a grid of
+(n, B_s, a) vectorised over the amplitudes with Chandrupatla's method
+(``scipy.optimize.elementwise.find_root``). Both use the same thrust integral,
+evaluated with :func:`vpswim.kinematics.quarter_period_rule`.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from typing import Any
+
+import numpy as np
+import xarray as xr
+from numpy.typing import ArrayLike
+from scipy.optimize import brentq
+from scipy.optimize.elementwise import find_root
+from tqdm.auto import tqdm
+
+from vpswim._checks import require_range
+from vpswim.forcelaw import ForceLaw, extend
+from vpswim.kinematics import (
+    arclength,
+    axial_and_normal_speed,
+    local_bingham,
+    period_integral,
+    quarter_period_rule,
+    slope_angle,
+)
+from vpswim.waveforms import Waveform, make_waveform, waveform_params
+
+#: Segment speeds are floored here so that Bi = B_s / V^n stays finite (V^n F stays bounded).
+V_FLOOR = 1e-30
+#: Absolute tolerance on W_s.
+W_TOL = 1e-14
+#: How many times the lower end of the bracket may be pushed out (doubling 1 - W_s).
+MAX_EXPANSIONS = 10
+
+
+@dataclass(frozen=True)
+class SwimResult:
+    """One solved swimmer.
+
+    Attributes
+    ----------
+    W_s
+        Swimming speed (2.19), scaled by the wave speed; NaN if no root was bracketed.
+    P
+        Power (2.20): the dissipation rate per wavelength, dimensionless as in §2.2.
+    eta
+        Efficiency (2.21).
+    Q
+        Arclength per wavelength (2.13).
+    converged
+        Whether the root finder bracketed and converged.
+    n, B_s, a
+        Power-law index, swimmer Bingham number (2.11), amplitude.
+    iterations
+        Function evaluations of the root finder.
+    residual
+        The thrust integral (2.19) at W_s.
+    """
+
+    W_s: float
+    P: float
+    eta: float
+    Q: float
+    converged: bool
+    n: float
+    B_s: float
+    a: float
+    iterations: int
+    residual: float
+
+
+def _integrands(
+    W_s: ArrayLike, Phi: np.ndarray, Q: ArrayLike, n: float, B_s: ArrayLike, law: ForceLaw
+) -> tuple[np.ndarray, np.ndarray]:
+    """V^n (Fz cos Phi - Fx sin Phi) / cos Phi of (2.19) and V^n Fz / cos Phi of (2.20)."""
+    axial, normal = axial_and_normal_speed(Phi, Q, W_s)
+    V = np.maximum(np.hypot(axial, normal), V_FLOOR)
+    Fx, Fz = extend(law, np.arctan2(normal, axial), n, local_bingham(B_s, V, n))
+    Vn = V**n
+    return Vn * (Fz - Fx * np.tan(Phi)), Vn * Fz / np.cos(Phi)
+
+
+def thrust(
+    W_s: ArrayLike, Phi: np.ndarray, Q: ArrayLike, n: float, B_s: ArrayLike, law: ForceLaw
+) -> np.ndarray:
+    """The net axial force (2.19) on the swimmer, zero at the swimming speed.
+
+    ``Phi`` holds the slope angles at the nodes of :func:`quarter_period_rule` on
+    its last axis; ``W_s``, ``Q`` and ``B_s`` broadcast against ``Phi[..., 0]``.
+    """
+    _, w = quarter_period_rule()
+    col = np.expand_dims
+    force, _ = _integrands(col(W_s, -1), Phi, col(Q, -1), n, col(B_s, -1), law)
+    return period_integral(force, w)
+
+
+def power(
+    W_s: ArrayLike, Phi: np.ndarray, Q: ArrayLike, n: float, B_s: ArrayLike, law: ForceLaw
+) -> np.ndarray:
+    """The dissipation rate P = -Q int V^n Fz / cos Phi dzeta (2.20), valid where (2.19) holds."""
+    _, w = quarter_period_rule()
+    col = np.expand_dims
+    _, dissipation = _integrands(col(W_s, -1), Phi, col(Q, -1), n, col(B_s, -1), law)
+    return -np.asarray(Q) * period_integral(dissipation, w)
+
+
+def efficiency(
+    W_s: ArrayLike, Q: ArrayLike, P: ArrayLike, n: float, B_s: ArrayLike, law: ForceLaw
+) -> np.ndarray:
+    """eta = Q |W_s|^(n+1) |Fz(0, n, |W_s|^-n B_s)| / P (2.21).
+
+    As W_s -> 0, |W_s|^(n+1) |Fz| -> 0 (like 2 pi B_s |W_s| in the plastic limit),
+    so eta = 0 is returned where |W_s|^n underflows.
+    """
+    W = np.abs(np.asarray(W_s, dtype=float))
+    Wn = W**n
+    small = Wn < 1e-200
+    Bi = local_bingham(B_s, np.where(small, 1.0, W), n)
+    _, Fz = extend(law, np.zeros_like(Bi), n, Bi)
+    return np.where(small, 0.0, np.asarray(Q) * W * Wn * np.abs(Fz) / np.asarray(P))
+
+
+def swim(waveform: Waveform, n: float, B_s: float, law: ForceLaw) -> SwimResult:
+    """Solve (2.19) for the swimming speed of one swimmer; then P (2.20) and eta (2.21).
+
+    Parameters
+    ----------
+    waveform
+        The gait (amplitude included), see :mod:`vpswim.waveforms`.
+    n
+        Power-law index, > 0.
+    B_s
+        Swimmer Bingham number (2.11), >= 0.
+    law
+        A force law, see :mod:`vpswim.forcelaw`.
+    """
+    n = require_range("n", n, 0.0, lo_open=True)
+    B_s = require_range("B_s", B_s, 0.0)
+    zeta, _ = quarter_period_rule()
+    Phi = slope_angle(waveform, zeta)
+    Q = arclength(waveform)
+
+    def f(W: float) -> float:
+        return float(thrust(W, Phi, Q, n, B_s, law))
+
+    lo, hi = _bracket(f, Q)
+    if lo is None:
+        return SwimResult(np.nan, np.nan, np.nan, Q, False, n, B_s, waveform.amplitude, 0, np.nan)
+    W, info = brentq(f, lo, hi, xtol=W_TOL, rtol=1e-13, full_output=True, disp=False)
+    P = float(power(W, Phi, Q, n, B_s, law))
+    eta = float(efficiency(W, Q, P, n, B_s, law))
+    return SwimResult(float(W), P, eta, Q, bool(info.converged), n, B_s, waveform.amplitude,
+                      int(info.function_calls), f(W))
+
+
+def _bracket(f, Q: float) -> tuple[float | None, float]:
+    """A bracket [lo, hi] with f(lo) >= 0 >= f(hi) for the decreasing thrust (2.19).
+
+    At W_s = 1 every segment moves axially at speed Q, so the thrust is the axial
+    drag Q^n Fz(0) < 0; far below 1 - Q the body is pushed backwards through
+    the fluid and the thrust is positive.
+    """
+    hi = 1.0
+    if f(hi) > 0:
+        return None, hi
+    for k in range(1, MAX_EXPANSIONS + 1):
+        lo = 1.0 - 2.0**k * Q
+        if f(lo) >= 0:
+            return lo, hi
+        hi = lo
+    return None, hi
+
+
+def _solve_many(Phi: np.ndarray, Q: np.ndarray, n: float, B_s: float, law: ForceLaw):
+    """W_s for many waveforms at once (rows of ``Phi``): Chandrupatla on a bracket."""
+    rows = np.arange(Q.size)
+
+    def f(W: np.ndarray, i: np.ndarray) -> np.ndarray:
+        return thrust(W, Phi[i], Q[i], n, B_s, law)
+
+    hi = np.ones_like(Q)
+    lo = np.full_like(Q, np.nan)
+    ok = f(hi, rows) <= 0
+    todo = ok.copy()
+    for k in range(1, MAX_EXPANSIONS + 1):
+        if not todo.any():
+            break
+        trial = 1.0 - 2.0**k * Q[todo]
+        positive = f(trial, rows[todo]) >= 0
+        idx = rows[todo]
+        lo[idx[positive]] = trial[positive]
+        hi[idx[~positive]] = trial[~positive]
+        todo[idx[positive]] = False
+    ok &= ~np.isnan(lo)
+    W = np.full_like(Q, np.nan)
+    converged = np.zeros(Q.size, dtype=bool)
+    if ok.any():
+        res = find_root(f, (lo[ok], hi[ok]), args=(rows[ok],),
+                        tolerances={"xatol": W_TOL, "xrtol": 1e-13})
+        W[ok] = res.x
+        converged[ok] = res.success
+    return W, converged
+
+
+def sweep(
+    waveform_name: str,
+    a_values: Sequence[float] | np.ndarray,
+    n_values: Sequence[float] | np.ndarray,
+    B_s_values: Sequence[float] | np.ndarray,
+    law: ForceLaw,
+    *,
+    waveform_params: dict[str, Any] | None = None,
+    force_law: str | None = None,
+    progress: bool = True,
+) -> xr.Dataset:
+    """Solve the swimmer on the grid n x B_s x a (docs/architecture.md, "Swimmer sweeps").
+
+    Parameters
+    ----------
+    waveform_name, waveform_params
+        The gait, as for :func:`vpswim.waveforms.make_waveform`.
+    a_values, n_values, B_s_values
+        Amplitudes (> 0), power-law indices (> 0), swimmer Bingham numbers (>= 0).
+    law
+        A force law; every n of the sweep must be within its range.
+    force_law
+        Its description for the ``force_law`` attribute (default: ``law.name``,
+        else ``law.path``, else the class name).
+    progress
+        Show a tqdm bar over the (n, B_s) pairs.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``W_s``, ``P``, ``eta``, ``converged`` on (n, B_s, a) and ``Q`` on (a).
+    """
+    params = dict(waveform_params or {})
+    a = np.asarray(a_values, dtype=float)
+    n_grid = np.asarray([require_range("n", x, 0.0, lo_open=True) for x in n_values])
+    B_grid = np.asarray([require_range("B_s", x, 0.0) for x in B_s_values])
+    waveforms = [make_waveform(waveform_name, x, **params) for x in a]
+    zeta, _ = quarter_period_rule()
+    Phi = np.stack([slope_angle(w, zeta) for w in waveforms])
+    Q = np.array([arclength(w) for w in waveforms])
+    shape = (n_grid.size, B_grid.size, a.size)
+    W, P, eta = (np.full(shape, np.nan) for _ in range(3))
+    converged = np.zeros(shape, dtype=np.int8)
+    with tqdm(total=n_grid.size * B_grid.size, disable=not progress, desc="swimmer sweep") as bar:
+        for i, n in enumerate(n_grid):
+            for j, B_s in enumerate(B_grid):
+                W[i, j], conv = _solve_many(Phi, Q, float(n), float(B_s), law)
+                converged[i, j] = conv
+                good = np.isfinite(W[i, j])
+                P[i, j, good] = power(W[i, j, good], Phi[good], Q[good], n, B_s, law)
+                eta[i, j, good] = efficiency(W[i, j, good], Q[good], P[i, j, good], n, B_s, law)
+                bar.update()
+    dims = ("n", "B_s", "a")
+    one = {"units": "1"}
+    ds = xr.Dataset(
+        {
+            "W_s": (dims, W, {"long_name": "swimming speed / wave speed (2.19)", **one}),
+            "P": (dims, P, {"long_name": "dimensionless power (2.20)", **one}),
+            "eta": (dims, eta, {"long_name": "swimming efficiency (2.21)", **one}),
+            "Q": (("a",), Q, {"long_name": "arclength per wavelength (2.13)", **one}),
+            "converged": (dims, converged, {"long_name": "root finder converged (1 = yes)",
+                                            **one}),
+        },
+        coords={
+            "n": ("n", n_grid, {"long_name": "power-law index", **one}),
+            "B_s": ("B_s", B_grid, {"long_name": "swimmer Bingham number (2.11)", **one}),
+            "a": ("a", a, {"long_name": "wave amplitude / wavelength", **one}),
+        },
+    )
+    ds.attrs.update(_attributes(waveforms[0] if waveforms else None, waveform_name, params, law,
+                                force_law))
+    return ds
+
+
+def _attributes(waveform: Waveform | None, name: str, params: dict, law: ForceLaw,
+                force_law: str | None) -> dict[str, str]:
+    from vpswim import __version__
+
+    if force_law is None:
+        force_law = str(getattr(law, "name", None) or getattr(law, "path", None)
+                        or type(law).__name__)
+    full = waveform_params(waveform) if waveform is not None else params
+    return {
+        "title": f"vpswim swimmer sweep ({name})",
+        "Conventions": "CF-1.10",
+        "waveform": name,
+        "waveform_params": json.dumps(full, sort_keys=True),
+        "force_law": force_law,
+        "vpswim_version": __version__,
+        "created": datetime.now(UTC).isoformat(timespec="seconds"),
+    }
+
+
+__all__ = ["SwimResult", "swim", "sweep", "thrust", "power", "efficiency"]
