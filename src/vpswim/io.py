@@ -1,0 +1,124 @@
+"""NetCDF input/output that survives crashes, and provenance attributes.
+
+Every NetCDF file the package or the workflow writes goes through
+:func:`write_netcdf_atomic`: the data are written to a hidden temporary file
+in the destination folder, flushed to disk and renamed into place, so a run
+killed at any moment leaves either the old file or the complete new one,
+never a half-written one. (A hard kill may leave a ``.{name}.*.tmp`` file
+behind; it is never mistaken for an output.)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import tempfile
+from datetime import UTC, datetime
+from functools import lru_cache
+from pathlib import Path
+
+import xarray as xr
+
+from vpswim._checks import ParameterError
+
+
+def write_netcdf_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write ``ds`` to ``path`` atomically: temp file, fsync, :func:`os.replace`.
+
+    The destination folder is created if needed. On any failure the temporary
+    file is removed and an existing file at ``path`` is left untouched.
+
+    Returns
+    -------
+    Path
+        The destination path.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        ds.to_netcdf(tmp)
+        with open(tmp, "rb+") as fh:
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    _fsync_dir(path.parent)
+    return path
+
+
+def _fsync_dir(folder: Path) -> None:
+    """Flush a rename to disk (POSIX); a no-op where folders cannot be opened."""
+    try:
+        fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def read_netcdf(path: str | os.PathLike) -> xr.Dataset:
+    """Load a NetCDF file fully into memory and close it.
+
+    Raises
+    ------
+    ParameterError
+        If the file is missing or is not a readable NetCDF file (one line).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise ParameterError(f"NetCDF file {str(path)!r} does not exist")
+    try:
+        with xr.open_dataset(path) as ds:
+            return ds.load()
+    except Exception as exc:  # netCDF4/HDF5 raise assorted types for corrupt files
+        reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ParameterError(f"NetCDF file {str(path)!r} is unreadable: {reason}") from None
+
+
+def provenance(config: dict | None = None) -> dict[str, str]:
+    """Global attributes recording what produced a file.
+
+    Returns
+    -------
+    dict
+        ``vpswim_version``; ``git_hash`` of the checkout holding the package
+        (``-dirty`` appended if it has uncommitted changes; ``"unknown"``
+        outside a git checkout); ``config`` as sorted JSON (``"{}"`` if None);
+        ``created``, the UTC time in ISO 8601.
+    """
+    from vpswim import __version__
+
+    return {
+        "vpswim_version": __version__,
+        "git_hash": _git_hash(Path(__file__).resolve().parent),
+        "config": json.dumps(config or {}, sort_keys=True, default=str),
+        "created": datetime.now(UTC).isoformat(timespec="seconds"),
+    }
+
+
+@lru_cache(maxsize=8)
+def _git_hash(folder: Path) -> str:
+    """HEAD of the git checkout containing ``folder``, or ``"unknown"`` (cached per process)."""
+
+    def git(*args: str) -> subprocess.CompletedProcess:
+        return subprocess.run(
+            ["git", "-C", str(folder), *args], capture_output=True, text=True, timeout=10
+        )
+
+    try:
+        head = git("rev-parse", "HEAD")
+        if head.returncode != 0:
+            return "unknown"
+        dirty = git("diff", "--quiet", "HEAD", "--", ".").returncode == 1
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return head.stdout.strip() + ("-dirty" if dirty else "")
