@@ -89,24 +89,41 @@ def _integrands(
 
 
 def thrust(
-    W_s: ArrayLike, Phi: np.ndarray, Q: ArrayLike, n: float, B_s: ArrayLike, law: ForceLaw
+    W_s: ArrayLike,
+    Phi: np.ndarray,
+    Q: ArrayLike,
+    n: float,
+    B_s: ArrayLike,
+    law: ForceLaw,
+    weights: np.ndarray | None = None,
 ) -> np.ndarray:
     """The net axial force (2.19) on the swimmer, zero at the swimming speed.
 
-    ``Phi`` holds the slope angles at the nodes of :func:`quarter_period_rule` on
-    its last axis; ``W_s``, ``Q`` and ``B_s`` broadcast against ``Phi[..., 0]``.
+    ``Phi`` holds the slope angles at the nodes of a quarter-period rule on its
+    last axis and ``weights`` that rule's weights (default: those of
+    :func:`quarter_period_rule`); ``W_s``, ``Q`` and ``B_s`` broadcast against
+    ``Phi[..., 0]``.
     """
-    _, w = quarter_period_rule()
+    w = quarter_period_rule()[1] if weights is None else weights
     col = np.expand_dims
     force, _ = _integrands(col(W_s, -1), Phi, col(Q, -1), n, col(B_s, -1), law)
     return period_integral(force, w)
 
 
 def power(
-    W_s: ArrayLike, Phi: np.ndarray, Q: ArrayLike, n: float, B_s: ArrayLike, law: ForceLaw
+    W_s: ArrayLike,
+    Phi: np.ndarray,
+    Q: ArrayLike,
+    n: float,
+    B_s: ArrayLike,
+    law: ForceLaw,
+    weights: np.ndarray | None = None,
 ) -> np.ndarray:
-    """The dissipation rate P = -Q int V^n Fz / cos Phi dzeta (2.20), valid where (2.19) holds."""
-    _, w = quarter_period_rule()
+    """The dissipation rate P = -Q int V^n Fz / cos Phi dzeta (2.20), valid where (2.19) holds.
+
+    Arguments as for :func:`thrust`.
+    """
+    w = quarter_period_rule()[1] if weights is None else weights
     col = np.expand_dims
     _, dissipation = _integrands(col(W_s, -1), Phi, col(Q, -1), n, col(B_s, -1), law)
     return -np.asarray(Q) * period_integral(dissipation, w)

@@ -13,6 +13,22 @@ from vpswim.asymptotics.cylinder import (
     window_force_angle,
     window_forces,
 )
+from vpswim.asymptotics.swimmer import (
+    Q2,
+    J_integral,
+    burrowing_criterion,
+    burrowing_deficit,
+    burrowing_efficiency,
+    burrowing_I,
+    burrowing_power,
+    burrowing_threshold,
+    hancock_speed,
+    low_amplitude_plastic_speed,
+    newtonian_speed,
+    plastic_power_low_amplitude,
+    regime_hints,
+    small_amplitude_W2,
+)
 
 __all__ = [
     "A_FZ",
@@ -26,4 +42,18 @@ __all__ = [
     "window_coordinate",
     "window_force_angle",
     "window_forces",
+    "J_integral",
+    "Q2",
+    "burrowing_criterion",
+    "burrowing_deficit",
+    "burrowing_efficiency",
+    "burrowing_I",
+    "burrowing_power",
+    "burrowing_threshold",
+    "hancock_speed",
+    "low_amplitude_plastic_speed",
+    "newtonian_speed",
+    "plastic_power_low_amplitude",
+    "regime_hints",
+    "small_amplitude_W2",
 ]
