@@ -1,0 +1,52 @@
+"""Figure 5: the efficiency eta (2.21) of the sinusoidal swimmer against a.
+
+The data of figure 4; the burrowing limit eta ~ 1/Q (§3.3, green dashed) in every
+panel and the Newtonian efficiency (black dotted, n = 1 panel), computed by the
+swimmer solver with the Newtonian law (2.7).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+
+from vpswim.figures import style
+from vpswim.figures._data import find_sweeps, require
+from vpswim.figures._panels import N_PANELS, bs_lines, label_panels, n_panels
+from vpswim.forcelaw import NewtonianLaw
+from vpswim.swimmer import sweep
+
+INPUTS: tuple[str, ...] = ("sweep_sine",)
+
+
+def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
+    """Build figure 5 from the sinusoidal sweep; ``config`` is not used."""
+    require(data, INPUTS, "figure 5")
+    sine = find_sweeps(data, "sine", "figure 5")[0]
+    a = sine["a"].values
+    with style.rc():
+        fig = style.new_figure(2.3)
+        axes = n_panels(fig)
+        for ax, n in zip(axes, N_PANELS, strict=True):
+            bs_lines(ax, sine, sine["eta"], n)
+            ax.plot(a, 1.0 / sine["Q"].values, ls="--", color=style.THEORY_COLOR, lw=1.5,
+                    label=r"$1/Q$")
+            ax.set_xscale("log")
+            ax.set_xlabel(r"$a$")
+        axes[1].plot(a, newtonian_efficiency(a), "k:", lw=1.5, label="Newtonian")
+        axes[0].set_ylim(0.0, 1.0)
+        axes[0].set_ylabel(r"$\eta$")
+        axes[0].legend(loc="center left")
+        axes[1].legend(loc="center left")
+        label_panels(axes)
+        style.bs_colorbar(fig, axes)
+    return fig
+
+
+def newtonian_efficiency(a: np.ndarray) -> np.ndarray:
+    """eta (2.21) of the sinusoidal swimmer in a Newtonian fluid, from the law (2.7)."""
+    newtonian = sweep("sine", a, [1.0], [1.0], NewtonianLaw(), progress=False)
+    return newtonian["eta"].values[0, 0]
