@@ -1,0 +1,199 @@
+"""The fast exact method: a conic interior-point solve of the minimum principle (App. A.1).
+
+The velocity minimises J = int [gdot^(n+1)/(n+1) + Bi gdot] dA over
+divergence-free fields with the wall data of App. A.1 (plugs exactly rigid, no
+regularisation). :mod:`vpswim.cylinder.conic_discrete` discretises it with a
+streamfunction and the axial velocity on a graded polar grid,
+:mod:`vpswim.cylinder.conic_program` hands it to Clarabel, and the drag is
+F = -dJ*/dU from the duals, so the energy identity D = -F.U holds at the
+discrete optimum (``energy_gap`` measures how well the solver reached it).
+
+The outer radius R is chosen from the solution: a probe solve at half the
+resolution (R grown four-fold while the yielded zone reaches it) locates the
+outer yield radius r_y, and the production grid ends at 1 + MARGIN (max r_y - 1).
+The radial grid is uniform in log r with tanh clustering at the wall so that
+the viscous wall layer of thickness Bi^(-1/(n+1)) (A9) holds a fraction
+WALL_FRACTION of the radial cells.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+
+import numpy as np
+from scipy import optimize
+
+from vpswim.cylinder import axial, yield_surface
+from vpswim.cylinder.conic_discrete import Discretisation, build
+from vpswim.cylinder.conic_program import ConicResult, solve_program
+from vpswim.cylinder.solution import CylinderSolution
+
+log = logging.getLogger(__name__)
+
+#: Fraction of the radial cells inside the wall layer (A9) when the grid is clustered.
+WALL_FRACTION = 0.15
+#: Resolution presets: radial and azimuthal (on [0, pi]) cells.
+PRESETS: dict[str, dict] = {
+    "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION},
+    "default": {"nr": 48, "ntheta": 48, "wall": WALL_FRACTION},
+    "paper": {"nr": 96, "ntheta": 96, "wall": WALL_FRACTION},
+}
+#: The probe that locates the outer yield radius (the same for every preset, so
+#: that the presets are refinements of one grid).
+PROBE = {"nr": 16, "ntheta": 16, "wall": WALL_FRACTION}
+#: Outer radius relative to the outer yield radius: R - 1 = MARGIN (r_y - 1).
+MARGIN = 1.5
+#: Smallest outer radius of the probe (the weakly yielded zone reaches r ~ 2.3).
+R_PROBE_MIN = 4.0
+#: Relative stress deficit below which a quadrature point counts as unyielded.
+PLUG_TOL = 1e-4
+#: Strain rate, relative to its maximum, above which a point counts as yielded.
+GDOT_TOL = 1e-4
+DEFAULT_TOL = 1e-8
+MAX_GROW = 6
+
+
+def radii(nr: int, R: float, slope: float) -> np.ndarray:
+    """Radial nodes on [1, R]: log r = L (1 - tanh(k (1 - s)) / tanh k), s = i / nr.
+
+    k is fixed by the wall slope d(log r)/ds = 2 L k / sinh(2 k) = ``slope``
+    (k = 0, uniform in log r, if L <= slope), so grids of one (R, slope) and
+    different ``nr`` are refinements of one mapping.
+    """
+    L = math.log(R)
+    s = np.linspace(0.0, 1.0, nr + 1)
+    if L <= slope:
+        return np.exp(L * s)
+    k = optimize.brentq(lambda k: 2.0 * L * k / math.sinh(2.0 * k) - slope, 1e-9, 30.0)
+    rho = L * (1.0 - np.tanh(k * (1.0 - s)) / math.tanh(k))
+    rho[0] = 0.0
+    return np.exp(rho)
+
+
+def wall_layer(n: float, Bi: float) -> float:
+    """Thickness of the viscous wall layer, min(1, xi_p Bi^(-1/(n+1))) (A9)."""
+    xi_p = (1.0 + 1.0 / n) ** (n / (n + 1.0))
+    return min(1.0, xi_p * Bi ** (-1.0 / (n + 1.0)))
+
+
+def _discretise(n: float, Bi: float, R: float, spec: dict) -> Discretisation:
+    slope = math.log1p(wall_layer(n, Bi)) / spec["wall"]
+    return build(radii(spec["nr"], R, slope), np.linspace(0.0, np.pi, spec["ntheta"] + 1))
+
+
+def _nodal(disc: Discretisation, values: np.ndarray) -> np.ndarray:
+    """Average quadrature-point values onto their corner nodes."""
+    shape = (len(disc.r), len(disc.theta))
+    total = np.bincount(disc.corner, weights=values * disc.weight, minlength=shape[0] * shape[1])
+    area = np.bincount(disc.corner, weights=disc.weight, minlength=shape[0] * shape[1])
+    return (total / np.where(area > 0, area, 1.0)).reshape(shape)
+
+
+def _yielded(res: ConicResult, Bi: float) -> np.ndarray:
+    """Yielded quadrature points: tau >= Bi (1 - PLUG_TOL) or gdot >= GDOT_TOL max(gdot).
+
+    (The interior-point iterate leaves gdot ~ tol, not 0, in plugs.)
+    """
+    return (res.tau >= Bi * (1.0 - PLUG_TOL)) | (res.gammadot >= GDOT_TOL * res.gammadot.max())
+
+
+def _outer_yield(disc: Discretisation, res: ConicResult, n: float, Bi: float) -> np.ndarray:
+    gd = _nodal(disc, np.where(_yielded(res, Bi), res.gammadot, 0.0))
+    return yield_surface.outer_yield_radius(disc.r, gd, n)
+
+
+def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict, tol: float
+         ) -> tuple[Discretisation, ConicResult, np.ndarray]:
+    disc = _discretise(n, Bi, R, spec)
+    res = solve_program(disc, n, Bi, U, tol)
+    log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
+    return disc, res, _outer_yield(disc, res, n, Bi)
+
+
+def _spec(resolution: str | int) -> dict:
+    if isinstance(resolution, str):
+        return dict(PRESETS[resolution])
+    k = int(resolution)
+    return {"nr": k, "ntheta": k, "wall": WALL_FRACTION}
+
+
+def _outer_radius(r_y: np.ndarray) -> float:
+    return 1.0 + MARGIN * (float(np.nanmax(r_y)) - 1.0)
+
+
+def solve(
+    n: float,
+    Bi: float,
+    delta: float,
+    *,
+    resolution: str | int = "default",
+    tol: float | None = None,
+    warm_start: CylinderSolution | None = None,
+) -> CylinderSolution:
+    """Flow and drag at (n, Bi, delta) for 0 <= delta <= pi/2 (App. A.1).
+
+    ``warm_start`` (a conic solution at a neighbouring point) supplies the outer
+    yield radius, which skips the probe solve.
+    """
+    t0 = time.perf_counter()
+    tol = DEFAULT_TOL if tol is None else float(tol)
+    spec = _spec(resolution)
+    U = (math.sin(delta), math.cos(delta))
+    iterations, solves = 0, 0
+    if warm_start is not None and np.isfinite(warm_start.r_yield).all():
+        R = _outer_radius(warm_start.r_yield)
+    else:
+        R = max(R_PROBE_MIN, 1.0 + 2.0 * (axial.plug_radius(n, Bi) - 1.0))
+        for _ in range(MAX_GROW):
+            _, res, r_y = _run(n, Bi, U, R, PROBE, tol)
+            iterations, solves = iterations + res.iterations, solves + 1
+            if np.isfinite(r_y).all():
+                break
+            R = 1.0 + 4.0 * (R - 1.0)
+        R = _outer_radius(r_y)
+    for _ in range(MAX_GROW):
+        disc, res, r_y = _run(n, Bi, U, R, spec, tol)
+        iterations, solves = iterations + res.iterations, solves + 1
+        if np.isfinite(r_y).all():
+            break
+        R = 1.0 + 2.0 * (R - 1.0)
+    return _solution(n, Bi, delta, U, disc, res, r_y, R, spec, tol, iterations, solves,
+                     time.perf_counter() - t0)
+
+
+def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], disc: Discretisation,
+              res: ConicResult, r_y: np.ndarray, R: float, spec: dict, tol: float,
+              iterations: int, solves: int, seconds: float) -> CylinderSolution:
+    yielded = _yielded(res, Bi)
+    gd_q = np.where(yielded, res.gammadot, 0.0)
+    gd = res.gammadot
+    D = float(np.sum(disc.weight * (gd ** (n + 1.0) + Bi * gd)))
+    Fx, Fz = (float(f) for f in res.F)
+    energy_gap = abs(D + Fx * U[0] + Fz * U[1]) / D
+    fields = disc.nodal_fields(res.y, U)
+    gammadot = _nodal(disc, gd_q)
+    gammadot[gammadot < 0.0] = 0.0
+    solved = res.status in ("Solved", "AlmostSolved")
+    inside = bool(np.isfinite(r_y).all())
+    gap_ok = energy_gap <= max(1e-4, 100.0 * tol)
+    converged = solved and inside and gap_ok
+    if not solved:
+        reason = f"clarabel status {res.status}"
+    elif not inside:
+        reason = "yielded zone reaches the outer radius"
+    elif not gap_ok:
+        reason = f"energy gap {energy_gap:.1e} above tolerance"
+    else:
+        reason = f"clarabel {res.status}: duality gap {res.gap:.1e}, energy gap {energy_gap:.1e}"
+    return CylinderSolution(
+        n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=res.gap,
+        iterations=iterations, seconds=seconds, converged=converged, reason=reason,
+        method="conic", r=disc.r, theta=disc.theta, u=fields["u"], v=fields["v"],
+        w=fields["w"], gammadot=gammadot, tau=_nodal(disc, res.tau),
+        r_yield=yield_surface.resample(disc.theta, r_y),
+        grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "wall_fraction": spec["wall"], "R": R,
+              "h_wall": float(disc.r[1] - disc.r[0]), "quadrature": "quarter cells",
+              "solves": solves},
+    )

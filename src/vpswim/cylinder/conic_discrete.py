@@ -1,0 +1,195 @@
+"""Staggered streamfunction–axial-velocity discretisation for the conic solver (App. A.1).
+
+The in-plane flow is ``u = psi_theta / r``, ``v = -psi_r`` (so (A1) holds exactly)
+and the axial velocity is ``w``; both live on the nodes of a polar grid
+``1 = r_0 < ... < r_N = R``, ``0 = theta_0 < ... < theta_M = pi`` (the y -> -y
+symmetry makes psi odd and w even in theta, so psi = 0 on theta = 0, pi). The
+strain rates (A5) sit where their compact differences are centred:
+
+* ``g_rr = 2 u_r`` at cell centres, ``g_rtheta = v_r + (u_theta - v)/r`` at nodes,
+* ``g_rz = w_r`` on radial edges and ``g_thetaz = w_theta / r`` on azimuthal edges.
+
+Each cell is split into four quarters, one per corner; a quarter's strain-rate
+vector takes g_rr from its cell, g_rtheta from its corner and the w-gradients from
+the two cell edges meeting at that corner. A quarter is one quadrature point of
+J = int [gdot^(n+1)/(n+1) + Bi gdot] dA with gdot^2 = g_rr^2 + g_rtheta^2 +
+g_rz^2 + g_thetaz^2, its weight being the quarter's area (doubled for the mirror
+half theta in [-pi, 0]). The boundary data (A.1) enter linearly in the wall
+velocity U = (sin delta, cos delta).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+#: Number of strain-rate components per quadrature point.
+N_STRAIN = 4
+
+
+@dataclass
+class Discretisation:
+    """Linear map from unknowns and wall velocity to quadrature-point strain rates.
+
+    Attributes
+    ----------
+    r, theta
+        Node radii and azimuths.
+    G
+        Sparse (N_STRAIN * nq, n_psi + n_w): strain rates from the unknowns,
+        components of point q in rows ``4q .. 4q + 3``.
+    C
+        Dense (N_STRAIN * nq, 2): strain rates of the boundary data per unit
+        (U_x, U_z) with the unknowns set to zero.
+    weight
+        Quadrature weights (areas, whole cross-section), length nq.
+    corner
+        Flat node index (i * (M + 1) + j) of each point's corner, length nq.
+    n_psi, n_w
+        Numbers of unknown psi (interior nodes) and w (nodes with 0 < i < N).
+    """
+
+    r: np.ndarray
+    theta: np.ndarray
+    G: sp.csr_matrix
+    C: np.ndarray
+    weight: np.ndarray
+    corner: np.ndarray
+    n_psi: int
+    n_w: int
+
+    def nodal_fields(self, x: np.ndarray, U: tuple[float, float]) -> dict[str, np.ndarray]:
+        """Velocities (u, v, w) on the nodes from the unknowns ``x`` and wall velocity U."""
+        N, M = len(self.r) - 1, len(self.theta) - 1
+        psi, w = _full_psi_w(x, self.n_psi, U, N, M, self.theta)
+        dth = np.diff(self.theta)
+        u_edge = np.diff(psi, axis=1) / (self.r[:, None] * dth[None, :])
+        u_ext = np.concatenate([u_edge[:, :1], u_edge, u_edge[:, -1:]], axis=1)
+        u = 0.5 * (u_ext[:, 1:] + u_ext[:, :-1])
+        v = np.empty_like(psi)
+        v[0] = -U[0] * np.sin(self.theta)
+        v[-1] = 0.0
+        v[1:-1] = -(psi[2:] - psi[:-2]) / (self.r[2:] - self.r[:-2])[:, None]
+        return {"u": u, "v": v, "w": w}
+
+
+def _full_psi_w(
+    x: np.ndarray, n_psi: int, U: tuple[float, float], N: int, M: int, theta: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Nodal psi and w including the boundary values (A.1)."""
+    psi = np.zeros((N + 1, M + 1))
+    psi[0] = U[0] * np.sin(theta)
+    psi[1:-1, 1:-1] = x[:n_psi].reshape(N - 1, M - 1)
+    w = np.zeros((N + 1, M + 1))
+    w[0] = U[1]
+    w[1:-1] = x[n_psi:].reshape(N - 1, M + 1)
+    return psi, w
+
+
+def _node_maps(N: int, M: int) -> tuple[sp.csr_matrix, sp.csr_matrix, np.ndarray]:
+    """Injections of the unknown psi (interior nodes) and w (0 < i < N) into nodal
+    vectors, and the (N + 1, M + 1) array of flat node indices."""
+    nn = (N + 1) * (M + 1)
+    idx = np.arange(nn).reshape(N + 1, M + 1)
+    ip = idx[1:-1, 1:-1].ravel()
+    Spsi = sp.csr_matrix((np.ones(ip.size), (ip, np.arange(ip.size))), shape=(nn, ip.size))
+    iw = idx[1:-1, :].ravel()
+    Sw = sp.csr_matrix((np.ones(iw.size), (iw, np.arange(iw.size))), shape=(nn, iw.size))
+    return Spsi, Sw, idx
+
+
+def _diff(n_out: int, lo: np.ndarray, hi: np.ndarray, scale: np.ndarray, n_in: int
+          ) -> sp.csr_matrix:
+    """Sparse rows ``scale * (f[hi] - f[lo])``."""
+    rows = np.arange(n_out)
+    data = np.concatenate([scale, -scale])
+    return sp.csr_matrix(
+        (data, (np.concatenate([rows, rows]), np.concatenate([hi, lo]))), shape=(n_out, n_in)
+    )
+
+
+def build(r: np.ndarray, theta: np.ndarray) -> Discretisation:
+    """Assemble the strain-rate operators on the grid ``r`` x ``theta`` (see module doc)."""
+    N, M = len(r) - 1, len(theta) - 1
+    nn = (N + 1) * (M + 1)
+    h = np.diff(r)
+    dth = np.diff(theta)
+    Spsi, Sw, idx = _node_maps(N, M)
+    # Augmented node vector: [psi (nn), w (nn), v_wall (M + 1)]; v_wall = -Ux sin(theta).
+    na = 2 * nn + (M + 1)
+    off_w, off_vw = nn, 2 * nn
+
+    # u on azimuthal edges (i, j+1/2): (psi[i, j+1] - psi[i, j]) / (r_i dth_j)
+    ii, jj = np.meshgrid(np.arange(N + 1), np.arange(M), indexing="ij")
+    u_e = _diff(ii.size, idx[ii, jj].ravel(), idx[ii, jj + 1].ravel(),
+                (1.0 / (r[ii] * dth[jj])).ravel(), na)
+    eu = lambda i, j: i * M + j  # noqa: E731  (azimuthal-edge index)
+    # v on radial edges (i+1/2, j): -(psi[i+1, j] - psi[i, j]) / h_i
+    ii, jj = np.meshgrid(np.arange(N), np.arange(M + 1), indexing="ij")
+    v_e = _diff(ii.size, idx[ii, jj].ravel(), idx[ii + 1, jj].ravel(), (-1.0 / h[ii]).ravel(), na)
+    ev = lambda i, j: i * (M + 1) + j  # noqa: E731  (radial-edge index)
+
+    # g_rr at cell centres (i+1/2, j+1/2) = 2 (u[i+1, j+1/2] - u[i, j+1/2]) / h_i
+    ii, jj = np.meshgrid(np.arange(N), np.arange(M), indexing="ij")
+    D = _diff(ii.size, eu(ii, jj).ravel(), eu(ii + 1, jj).ravel(), (2.0 / h[ii]).ravel(),
+              u_e.shape[0])
+    g_rr = (D @ u_e).tocsr()
+
+    # g_rtheta at nodes: v_r + (u_theta - v) / r; zero on theta = 0, pi by symmetry.
+    jin = np.arange(1, M)
+    zero_row = sp.csr_matrix((1, na))
+    blocks = []
+    for i in range(N + 1):
+        if i == 0:
+            vn = sp.csr_matrix((np.ones(jin.size), (np.arange(jin.size), off_vw + jin)),
+                               shape=(jin.size, na))
+            vr = (v_e[ev(0, jin)] - vn) * (2.0 / h[0])
+        elif i == N:
+            vn = sp.csr_matrix((jin.size, na))
+            vr = -v_e[ev(N - 1, jin)] * (2.0 / h[N - 1])
+        else:
+            hl, hr = h[i - 1], h[i]
+            vn = (v_e[ev(i, jin)] * hl + v_e[ev(i - 1, jin)] * hr) / (hl + hr)
+            vr = (v_e[ev(i, jin)] - v_e[ev(i - 1, jin)]) * (2.0 / (hl + hr))
+        uth = sp.diags(2.0 / (dth[jin] + dth[jin - 1])) @ (u_e[eu(i, jin)] - u_e[eu(i, jin - 1)])
+        blocks += [zero_row, vr + (uth - vn) / r[i], zero_row]
+    g_rt = sp.vstack(blocks).tocsr()
+
+    # w_r on radial edges and w_theta / r on azimuthal edges
+    ii, jj = np.meshgrid(np.arange(N), np.arange(M + 1), indexing="ij")
+    w_r = _diff(ii.size, off_w + idx[ii, jj].ravel(), off_w + idx[ii + 1, jj].ravel(),
+                (1.0 / h[ii]).ravel(), na)
+    ii, jj = np.meshgrid(np.arange(N + 1), np.arange(M), indexing="ij")
+    w_t = _diff(ii.size, off_w + idx[ii, jj].ravel(), off_w + idx[ii, jj + 1].ravel(),
+                (1.0 / (r[ii] * dth[jj])).ravel(), na)
+
+    # Quarter cells: cell (i, j), corner (a, b).
+    ci, cj, a, b = (g.ravel() for g in np.meshgrid(np.arange(N), np.arange(M), [0, 1], [0, 1],
+                                                   indexing="ij"))
+    cell = ci * M + cj
+    ni, nj = ci + a, cj + b
+    comps = [g_rr[cell], g_rt[idx[ni, nj]], w_r[ev(ci, nj)], w_t[eu(ni, cj)]]
+    nq = cell.size
+    stacked = sp.vstack(comps).tocsr()
+    perm = (np.arange(N_STRAIN)[None, :] * nq + np.arange(nq)[:, None]).ravel()
+    Gaug = stacked[perm]
+    rmid = 0.5 * (r[:-1] + r[1:])
+    r_lo = np.where(a == 0, r[ci], rmid[ci])
+    r_hi = np.where(a == 0, rmid[ci], r[ci + 1])
+    weight = 2.0 * 0.5 * dth[cj] * 0.5 * (r_hi**2 - r_lo**2)
+
+    # Split the augmented columns into unknowns and boundary data.
+    lift = sp.vstack([sp.hstack([Spsi, sp.csr_matrix((nn, Sw.shape[1]))]),
+                      sp.hstack([sp.csr_matrix((nn, Spsi.shape[1])), Sw]),
+                      sp.csr_matrix((M + 1, Spsi.shape[1] + Sw.shape[1]))]).tocsr()
+    G = (Gaug @ lift).tocsr()
+    bx = np.zeros(na)
+    bx[idx[0]] = np.sin(theta)
+    bx[off_vw:] = -np.sin(theta)
+    bz = np.zeros(na)
+    bz[off_w + idx[0]] = 1.0
+    C = np.column_stack([Gaug @ bx, Gaug @ bz])
+    return Discretisation(r=r, theta=theta, G=G, C=C, weight=weight, corner=idx[ni, nj],
+                          n_psi=Spsi.shape[1], n_w=Sw.shape[1])

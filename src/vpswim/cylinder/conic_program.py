@@ -1,0 +1,147 @@
+"""The discrete minimum principle of App. A.1 as a conic program for Clarabel.
+
+Minimise sum_q a_q [phi(t_q) + Bi t_q] subject to (t_q, g_q) in SOC(5), where
+g_q = G y + C U are the strain rates (A5) at quadrature point q
+(:mod:`vpswim.cylinder.conic_discrete`) and phi(t) = t^(n+1)/(n+1):
+
+* n = 1: phi goes into the quadratic objective (no extra cone);
+* n = 1/2 and n = 2: phi(t) <= s_q / (n+1) through two rotated second-order cones
+  (t^2 <= s m, m^2 <= t for n = 1/2; t^2 <= m, m^2 <= s t for n = 2);
+* other n: Clarabel's power cone s^(1/(n+1)) >= |t| (less robust in 2D).
+
+The drag is F = -dJ*/dU, read off the duals z of the cone rows: by the envelope
+theorem dJ*/dU_k = -z . db/dU_k, so F_k = z . db/dU_k (A6).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import clarabel
+import numpy as np
+import scipy.sparse as sp
+
+from vpswim.cylinder.conic_discrete import N_STRAIN, Discretisation
+
+
+@dataclass
+class ConicResult:
+    """Raw output of one Clarabel solve.
+
+    Attributes
+    ----------
+    y
+        Unknown psi and w values.
+    gammadot, tau
+        Strain-rate and stress invariants at the quadrature points
+        (tau = |dual of g_q| / a_q).
+    F
+        (Fx, Fz) from the duals.
+    objective, gap
+        Primal objective J* and relative duality gap.
+    status, iterations, seconds
+        Clarabel's status string, iteration count and solve time.
+    """
+
+    y: np.ndarray
+    gammadot: np.ndarray
+    tau: np.ndarray
+    F: np.ndarray
+    objective: float
+    gap: float
+    status: str
+    iterations: int
+    seconds: float
+
+
+def _rows(nq: int, terms: list[tuple[int, float]], n_var: int) -> sp.csr_matrix:
+    """nq rows, row q = sum of coef * x[offset + q] over ``terms``."""
+    q = np.arange(nq)
+    rows = np.concatenate([q for _ in terms])
+    cols = np.concatenate([off + q for off, _ in terms])
+    vals = np.concatenate([np.full(nq, c) for _, c in terms])
+    return sp.csr_matrix((vals, (rows, cols)), shape=(nq, n_var))
+
+
+def _interleave(blocks: list[sp.csr_matrix], nq: int) -> sp.csr_matrix:
+    """Stack blocks of nq rows so that point q's rows are contiguous."""
+    k = len(blocks)
+    perm = (np.arange(k)[None, :] * nq + np.arange(nq)[:, None]).ravel()
+    return sp.vstack(blocks).tocsr()[perm]
+
+
+def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, float],
+                  tol: float) -> ConicResult:
+    """Build and solve the conic program; return the fields and dual forces."""
+    G, a = disc.G, disc.weight
+    nq, ny = a.size, G.shape[1]
+    p = n + 1.0
+    extra = 0 if n == 1.0 else 2  # s_q (and m_q) for n != 1
+    n_var = ny + nq * (1 + extra)
+    ot, os_, om = ny, ny + nq, ny + 2 * nq
+    P = sp.csr_matrix((n_var, n_var))
+    q = np.zeros(n_var)
+    q[ot:ot + nq] = Bi * a
+    if n == 1.0:
+        P = sp.csr_matrix((a, (np.arange(ot, ot + nq),) * 2), shape=(n_var, n_var))
+    else:
+        q[os_:os_ + nq] = a / p
+    # Main cones (t_q, g_q): slack = b - A x with b = C U.
+    Gpad = sp.hstack([G, sp.csr_matrix((G.shape[0], n_var - ny))]).tocsr()
+    t_rows = _rows(nq, [(ot, 1.0)], n_var)
+    perm = np.argsort(np.concatenate([np.arange(nq) * 5, (np.arange(nq * N_STRAIN) // N_STRAIN) * 5
+                                      + 1 + np.arange(nq * N_STRAIN) % N_STRAIN]), kind="stable")
+    A_main = -sp.vstack([t_rows, Gpad]).tocsr()[perm]
+    dbdU = np.vstack([np.zeros((nq, 2)), disc.C])[perm]
+    b_main = dbdU @ np.asarray(U)
+    cones = [clarabel.SecondOrderConeT(1 + N_STRAIN)] * nq
+    A_parts, b_parts = [A_main], [b_main]
+    if n == 0.5 or n == 2.0:
+        one = np.ones(nq)
+        # Rotated cone x^2 <= y z as (y + z, 2x, y - z) in SOC(3).
+        if n == 0.5:
+            pairs = [((os_, om), ot, None), ((ot,), om, 1.0)]  # t^2 <= s m ; m^2 <= t * 1
+        else:
+            pairs = [((om,), ot, 1.0), ((os_, ot), om, None)]  # t^2 <= m * 1 ; m^2 <= s t
+        for yz, xvar, const in pairs:
+            if const is None:
+                ysum = _rows(nq, [(yz[0], 1.0), (yz[1], 1.0)], n_var)
+                ydif = _rows(nq, [(yz[0], 1.0), (yz[1], -1.0)], n_var)
+                c_sum, c_dif = 0.0 * one, 0.0 * one
+            else:
+                ysum = _rows(nq, [(yz[0], 1.0)], n_var)
+                ydif = ysum
+                c_sum, c_dif = const * one, -const * one
+            blocks = [ysum, _rows(nq, [(xvar, 2.0)], n_var), ydif]
+            A_parts.append(-_interleave(blocks, nq))
+            b_parts.append(np.column_stack([c_sum, 0 * one, c_dif]).ravel())
+            cones += [clarabel.SecondOrderConeT(3)] * nq
+    elif n != 1.0:
+        one = np.ones(nq)
+        blocks = [_rows(nq, [(os_, 1.0)], n_var), sp.csr_matrix((nq, n_var)),
+                  _rows(nq, [(ot, 1.0)], n_var)]
+        A_parts.append(-_interleave(blocks, nq))
+        b_parts.append(np.column_stack([0 * one, one, 0 * one]).ravel())
+        cones += [clarabel.PowerConeT(1.0 / p)] * nq
+    A = sp.vstack(A_parts).tocsc()
+    b = np.concatenate(b_parts)
+
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    settings.tol_gap_rel = tol
+    settings.tol_gap_abs = tol * 1e-2
+    settings.tol_feas = tol
+    settings.max_threads = 1
+    solver = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings)
+    sol = solver.solve()
+    x = np.asarray(sol.x)
+    z = np.asarray(sol.z)
+    zm = z[:A_main.shape[0]].reshape(nq, 1 + N_STRAIN)
+    gvec = (G @ x[:ny] + disc.C @ np.asarray(U)).reshape(nq, N_STRAIN)
+    F = z[:A_main.shape[0]] @ dbdU
+    obj, dobj = float(sol.obj_val), float(sol.obj_val_dual)
+    return ConicResult(
+        y=x[:ny], gammadot=np.linalg.norm(gvec, axis=1), tau=np.linalg.norm(zm[:, 1:], axis=1) / a,
+        F=F, objective=obj, gap=abs(obj - dobj) / max(abs(obj), 1e-300),
+        status=str(sol.status), iterations=int(sol.iterations), seconds=float(sol.solve_time),
+    )

@@ -1,0 +1,114 @@
+"""The conic solver against exact solutions, identities and the paper's limits (§2.1, App. A)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from vpswim import solve_cylinder
+from vpswim.asymptotics.cylinder import FX_PLASTIC, alpha_n, powerlaw_axial_force
+from vpswim.cylinder import axial, conic
+
+
+def _solve(n: float, Bi: float, delta: float, resolution: str | int = "coarse"):
+    return solve_cylinder(n, Bi, delta, method="conic", resolution=resolution)
+
+
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+@pytest.mark.parametrize("Bi", [1.0, 10.0, 100.0])
+def test_axial_exact(n: float, Bi: float) -> None:
+    """delta = 0 reproduces (A7)-(A8): the drag -2 pi r_p Bi and r_p to within a cell or so."""
+    exact = axial.axial_solution(n, Bi)
+    sol = _solve(n, Bi, 0.0)
+    assert sol.converged, sol.reason
+    assert sol.Fz == pytest.approx(exact.Fz, rel=3e-3)
+    assert abs(sol.Fx) <= 1e-9 * abs(sol.Fz)
+    cell = np.diff(sol.r)[np.searchsorted(sol.r, exact.r_p) - 1]
+    assert np.allclose(sol.r_yield, exact.r_p, atol=1.5 * cell)
+    assert sol.D == pytest.approx(exact.D, rel=3e-3)
+
+
+def test_energy_identity_and_fields() -> None:
+    """D = -(Fx sin delta + Fz cos delta), plugs exactly rigid, wall data held (A.1)."""
+    delta = 0.6
+    sol = _solve(1.0, 10.0, delta)
+    assert sol.converged, sol.reason
+    assert sol.D == pytest.approx(-(sol.Fx * math.sin(delta) + sol.Fz * math.cos(delta)),
+                                  rel=1e-5)
+    assert sol.Fx < 0 and sol.Fz < 0
+    assert np.allclose(sol.w[0], math.cos(delta)) and np.allclose(sol.w[-1], 0.0)
+    assert np.allclose(sol.v[0], -np.sin(sol.theta) * math.sin(delta))
+    assert (sol.gammadot[-1] == 0.0).all()
+    assert sol.method == "conic" and sol.r_yield.shape == (33,)
+
+
+def test_symmetries() -> None:
+    """Fx(-delta) = -Fx(delta), Fz(pi - delta) = -Fz(delta); Fz = 0 at delta = pi/2."""
+    plus, minus = _solve(1.0, 10.0, 0.4), _solve(1.0, 10.0, -0.4)
+    assert minus.Fx == pytest.approx(-plus.Fx, rel=1e-12)
+    assert minus.Fz == pytest.approx(plus.Fz, rel=1e-12)
+    back = _solve(1.0, 10.0, math.pi - 0.4)
+    assert back.Fz == pytest.approx(-plus.Fz, rel=1e-12)
+    side = _solve(1.0, 10.0, 0.5 * math.pi)
+    assert abs(side.Fz) <= 1e-6 * abs(side.Fx)
+
+
+def test_grid_convergence_order() -> None:
+    """An oblique case converges at an observed order of at least 1.5 in Fx and Fz."""
+    sols = [_solve(1.0, 10.0, math.pi / 4, resolution=k) for k in (12, 24, 48)]
+    for name in ("Fx", "Fz"):
+        f = [getattr(s, name) for s in sols]
+        order = math.log2(abs(f[0] - f[1]) / abs(f[1] - f[2]))
+        assert order >= 1.5, (name, f, order)
+
+
+def test_plastic_transverse_limit() -> None:
+    """At delta = pi/2, Fx/Bi falls towards -4(pi + 2 sqrt 2) as Bi grows (A.3, §3.2)."""
+    ratios = [-_solve(1.0, Bi, 0.5 * math.pi).Fx / Bi for Bi in (10.0, 100.0, 1000.0)]
+    assert ratios[0] > ratios[1] > ratios[2] > FX_PLASTIC * 0.99
+    assert ratios[2] == pytest.approx(FX_PLASTIC, rel=0.05)
+
+
+def test_linear_tilt_response() -> None:
+    """n = 1, delta -> 0: Fx/delta matches the semi-analytic 1D Stokes problem (A.2)."""
+    delta = 1e-5
+    exact = axial.transverse_linear_response(10.0)
+    f = [_solve(1.0, 10.0, delta, resolution=k).Fx / delta for k in (24, 48)]
+    assert abs(f[1] - exact) < abs(f[0] - exact)
+    assert f[1] == pytest.approx(exact, rel=0.015)
+
+
+@pytest.mark.parametrize("n", [0.5, 1.0])
+def test_window_law_trend(n: float) -> None:
+    """In the window Fx/delta approaches -alpha_n pi Bi^((n+3)/(n+1)) as Bi grows (2.9)-(2.10)."""
+    ratio = []
+    for Bi in (30.0, 300.0, 3000.0):
+        delta = 1e-3 * Bi ** (-2.0 / (n + 1.0))
+        sol = _solve(n, Bi, delta)
+        assert sol.converged, sol.reason
+        ratio.append(sol.Fx / (-alpha_n(n) * math.pi * Bi ** ((n + 3) / (n + 1)) * delta))
+        assert sol.Fz == pytest.approx(axial.axial_solution(n, Bi).Fz, rel=3e-3)
+    errors = [abs(x - 1.0) for x in ratio]
+    assert errors[0] > errors[1] > errors[2], ratio
+
+
+def test_powerlaw_axial_limit() -> None:
+    """n < 1, delta = 0: Fz -> -2 pi (1/n - 1)^n as Bi -> 0 (2.8), with R grown to the plug."""
+    limit = float(powerlaw_axial_force(0.5))
+    sols = [_solve(0.5, Bi, 0.0) for Bi in (1e-1, 1e-2, 1e-3)]
+    errors = [abs(s.Fz / limit - 1.0) for s in sols]
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[2] < 0.03
+    assert sols[2].grid["R"] > 1000.0
+
+
+def test_presets_and_radii() -> None:
+    """Presets are well formed; the radial grid clusters at the wall as asked."""
+    assert set(conic.PRESETS) == {"coarse", "default", "paper"}
+    r = conic.radii(32, 4.0, 0.01)
+    assert r[0] == 1.0 and r[-1] == pytest.approx(4.0)
+    assert 4096 * math.log(conic.radii(4096, 4.0, 0.01)[1]) == pytest.approx(0.01, rel=1e-2)
+    assert np.all(np.diff(r, 2) > 0)
+    assert np.allclose(conic.radii(64, 4.0, 0.01)[::2], r)
