@@ -82,7 +82,7 @@ def data() -> dict[str, xr.Dataset]:
 
 @pytest.fixture(scope="module")
 def figures(data) -> dict[int, Figure]:
-    return {k: module.make(data) for k, module in FIGURES.items() if k != 6}
+    return {k: module.make(data) for k, module in FIGURES.items()}
 
 
 def _siblings_labelled(ax, axis: str) -> bool:
@@ -94,13 +94,11 @@ def _siblings_labelled(ax, axis: str) -> bool:
 def test_registry_lists_figures_2_to_9_with_inputs():
     assert sorted(FIGURES) == list(range(2, 10))
     for module in FIGURES.values():
-        if module is FIGURES[6]:
-            continue
         assert module.INPUTS and all(isinstance(k, str) for k in module.INPUTS)
         assert callable(module.make)
 
 
-@pytest.mark.parametrize("k", [2, 3, 4, 5, 7, 8, 9])
+@pytest.mark.parametrize("k", range(2, 10))
 def test_figure_structure_and_labels(figures, k):
     fig = figures[k]
     assert isinstance(fig, Figure)
@@ -112,7 +110,7 @@ def test_figure_structure_and_labels(figures, k):
             assert _siblings_labelled(ax, "x") and _siblings_labelled(ax, "y")
 
 
-@pytest.mark.parametrize("k", [2, 3, 4, 5, 7, 8, 9])
+@pytest.mark.parametrize("k", range(2, 10))
 def test_missing_input_is_named(data, k):
     module = FIGURES[k]
     for key in module.INPUTS:

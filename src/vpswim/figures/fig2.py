@@ -115,12 +115,13 @@ def _mean_force(ax: Axes, table: xr.Dataset, mean_F: xr.DataArray) -> None:
             k = nearest(Bi, 4.0**-j)
             if k is not None:
                 ax.plot(Bi[k], mean_F.sel(n=half["n"].item()).isel(Bi=k), "o", color=color,
-                        ms=3.5, zorder=3)
+                        ms=3.5, zorder=3, label=f"$Bi = 4^{{-{j}}}$")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(r"$Bi$")
     ax.set_ylabel(r"$\langle F\rangle$")
-    ax.legend(loc="upper left", bbox_to_anchor=(0.08, 1.0))
+    ax.legend(loc="upper left", bbox_to_anchor=(0.08, 1.0), ncols=2, columnspacing=0.8,
+              handlelength=1.5)
     style.panel_label(ax, "c")
 
 
@@ -134,7 +135,7 @@ def _scaled_components(ax: Axes, table: xr.Dataset) -> None:
                 continue
             fx = np.abs(cut["Fx"].values) / np.sin(delta)
             fz = np.abs(cut["Fz"].values) / np.cos(delta)
-            ax.plot(delta[delta > 0], fx[delta > 0], color=color, label=f"$Bi = 4^{{-{j}}}$")
+            ax.plot(delta[delta > 0], fx[delta > 0], color=color)
             ax.plot(delta[delta < np.pi / 2], fz[delta < np.pi / 2], color=color, ls="--")
     ax.plot(0.0, abs(powerlaw_axial_force(0.5)), "k*", ms=8, clip_on=False, zorder=4,
             label=r"(2.8), $|F_z|$")
@@ -146,9 +147,8 @@ def _scaled_components(ax: Axes, table: xr.Dataset) -> None:
     ax.set_xticks([0, np.pi / 4, np.pi / 2], labels=["0", r"$\pi/4$", r"$\pi/2$"])
     ax.set_xlabel(r"$\delta$")
     ax.set_ylabel(r"$|F_x|/\sin\delta,\ |F_z|/\cos\delta$")
-    ax.text(0.97, 0.03, style.n_label(0.5), transform=ax.transAxes, ha="right", va="bottom")
-    ax.legend(ncols=2, loc="upper left", bbox_to_anchor=(0.08, 1.0), handlelength=1.5,
-              columnspacing=0.8)
+    ax.legend(ncols=2, loc="center", handlelength=1.5, columnspacing=0.8, frameon=True,
+              framealpha=0.85, edgecolor="none", title=style.n_label(0.5))
     style.panel_label(ax, "d")
 
 

@@ -29,7 +29,7 @@ from vpswim.waveforms import make_waveform
 INPUTS: tuple[str, ...] = ("sweep_sine",)
 #: ``config`` keys: the largest a of panels (a)–(c); the smallest a of the inset (§3.3, (3.18));
 #: the amplitudes of the (3.11) stars.
-DEFAULTS: dict = {"a_max": 0.3, "a_burrow": 0.12, "a_stars": (1e-3, 3e-3, 1e-2, 3e-2)}
+DEFAULTS: dict = {"a_max": 0.3, "a_burrow": 0.12, "a_stars": (1e-3, 2e-3, 5e-3, 1e-2, 2e-2)}
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:

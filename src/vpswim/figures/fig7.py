@@ -29,7 +29,7 @@ from vpswim.waveforms import make_waveform
 INPUTS: tuple[str, ...] = ("sweep_sawtooth", "sweep_square_*")
 #: ``config`` keys: the largest a of panel (a); B_s of its stars; B_s of panel (b) with their
 #: line styles.
-DEFAULTS: dict = {"a_small": 0.05, "B_s_small": 1e3, "B_s_large": {5.0: "--", 50.0: "-"}}
+DEFAULTS: dict = {"a_small": 0.03, "B_s_small": 1e3, "B_s_large": {5.0: "--", 50.0: "-"}}
 N_GAIT = 1.0
 
 

@@ -24,7 +24,7 @@ from matplotlib.figure import Figure, SubFigure
 from matplotlib.patches import Circle
 from scipy.interpolate import RegularGridInterpolator
 
-from vpswim.asymptotics import A_FZ, FX_PLASTIC
+from vpswim.asymptotics import A_FZ, BETA_WINDOW, FX_PLASTIC, alpha_n
 from vpswim.figures import style
 from vpswim.figures._data import force_angle, require, table_slice, with_prefix
 from vpswim.figures.fig8 import J_LARGE, N_CURVES, window_curves
@@ -166,10 +166,12 @@ def _angles(ax: Axes, table: xr.Dataset, fields: Sequence[xr.Dataset]) -> None:
 
 
 def plastic_fx(table: xr.Dataset, n: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
-    """f_x(delta) of (3.6): |F_x|/Bi extrapolated to Bi -> infinity, delta > 0.
+    """f_x(delta) of (3.6): |F_x|/Bi extrapolated to Bi -> infinity.
 
     Uses the two largest Bi = 2^(j+n) of :data:`J_LARGE` in the table and a correction
-    proportional to the viscoplastic boundary-layer thickness Bi^(-1/(n+1)) (A9).
+    proportional to the viscoplastic boundary-layer thickness Bi^(-1/(n+1)) (A9), at the
+    angles outside the reorientation window of the larger Bi,
+    delta > (beta/alpha_n) Bi^(-2/(n+1)) (3.18), where (3.6) holds.
     Returns empty arrays when fewer than two such Bi are tabulated.
     """
     cuts = [c for j in J_LARGE[::-1] if (c := table_slice(table, n, 2.0 ** (j + n))) is not None]
@@ -180,4 +182,5 @@ def plastic_fx(table: xr.Dataset, n: float = 1.0) -> tuple[np.ndarray, np.ndarra
     f_hi, f_lo = (np.abs(c["Fx"].values) / float(c["Bi"]) for c in (hi, lo))
     f_x = (f_hi * w_lo - f_lo * w_hi) / (w_lo - w_hi)
     delta = hi["delta"].values
-    return delta[delta > 0], f_x[delta > 0]
+    outside = delta > BETA_WINDOW / alpha_n(n) * float(hi["Bi"]) ** (-2.0 / (n + 1.0))
+    return delta[outside], f_x[outside]
