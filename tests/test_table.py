@@ -8,16 +8,22 @@ import random
 import numpy as np
 import pytest
 import xarray as xr
+from scipy.interpolate import RegularGridInterpolator
 from synthetic import (
+    N_VALUES,
+    synthetic_forces,
     synthetic_r_yield,
     synthetic_solution,
     synthetic_table,
+    window_delta_grid,
 )
 
+from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.io import read_netcdf, write_netcdf_atomic
 from vpswim.table import (
     SCHEMA,
     THETA_Y,
+    ForceTable,
     TableError,
     assemble_table,
     point_record,
@@ -119,3 +125,81 @@ def test_assemble_table_names_a_missing_point():
 def test_assemble_table_names_an_unconverged_point():
     with pytest.raises(TableError, match=r"\(0\.5, 64, 0\.01\) did not converge"):
         assemble_table(_records(*GRID, bad=(0.5, 64.0, 0.01)))
+
+
+# --------------------------------------------------------------------------- ForceTable
+
+TABLE = synthetic_table()  # 3 n x 21 Bi (factor 2) x 30 delta, dense log-spaced window
+LAW = ForceTable(TABLE)
+RNG_SEED = 20220048
+
+
+def _off_grid(ds: xr.Dataset, size: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    delta = np.exp(rng.uniform(np.log(1e-6), np.log(np.pi / 2), size))
+    Bi = np.exp(rng.uniform(*np.log(ds["Bi"].values[[0, -1]]), size))
+    return delta, Bi
+
+
+def _errors(law: ForceTable, delta, n, Bi) -> tuple[float, float, float]:
+    """Max relative errors of Fx, Fz and max absolute error of delta_f = atan(Fx/Fz)."""
+    Fx, Fz = law(delta, n, Bi)
+    Tx, Tz = synthetic_forces(delta, n, Bi)
+    return (float(np.max(np.abs(Fx / Tx - 1))), float(np.max(np.abs(Fz / Tz - 1))),
+            float(np.max(np.abs(np.arctan(Fx / Fz) - np.arctan(Tx / Tz)))))
+
+
+@pytest.mark.parametrize("n", N_VALUES)
+def test_interpolant_passes_through_the_table(n):
+    delta, Bi = np.meshgrid(TABLE["delta"].values, TABLE["Bi"].values)
+    Fx, Fz = LAW(delta, n, Bi)
+    i = list(N_VALUES).index(n)
+    np.testing.assert_allclose(Fx, TABLE["Fx"].values[i], rtol=1e-12, atol=0)
+    np.testing.assert_allclose(Fz[:, :-1], TABLE["Fz"].values[i][:, :-1], rtol=1e-12)
+    assert np.all(Fx[:, 0] == 0) and np.all(np.abs(Fz[:, -1]) < 1e-12 * np.abs(Fz[:, 0]))
+
+
+# Measured on the default synthetic table (30 delta, Bi step 2) with 20 000 off-grid points:
+# Fx 1.4e-2 (n = 1/2), 5.8e-3 (n = 1), 5.3e-3 (n = 2); Fz <= 1.1e-3; delta_f <= 6e-3 rad.
+# With the Bi step halved to sqrt(2): Fx <= 5.6e-3 for all three n.
+BOUNDS = {0.5: (2e-2, 2e-3, 1e-2), 1.0: (1e-2, 1e-3, 5e-3), 2.0: (1e-2, 1e-3, 5e-3)}
+
+
+@pytest.mark.parametrize("n", N_VALUES)
+def test_interpolation_error_bound(n):
+    delta, Bi = _off_grid(TABLE, 20000, RNG_SEED)
+    ex, ez, ef = _errors(LAW, delta, n, Bi)
+    print(f"n = {n}: max rel err Fx {ex:.2e}, Fz {ez:.2e}; max |err delta_f| {ef:.2e} rad")
+    assert ex < BOUNDS[n][0] and ez < BOUNDS[n][1] and ef < BOUNDS[n][2]
+
+
+def test_interpolation_error_falls_under_refinement():
+    """Bi step 2 -> sqrt 2 and 20 -> 30 log-spaced window nodes."""
+    fine = ForceTable(synthetic_table(Bi_values=2.0 ** np.arange(-10, 10.25, 0.5),
+                                      delta_values=window_delta_grid(30, 9)))
+    delta, Bi = _off_grid(TABLE, 20000, RNG_SEED + 1)
+    for n in N_VALUES:
+        coarse_err, fine_err = _errors(LAW, delta, n, Bi)[0], _errors(fine, delta, n, Bi)[0]
+        print(f"n = {n}: Fx error {coarse_err:.2e} -> {fine_err:.2e} on the refined table")
+        assert fine_err < coarse_err / 1.5 and fine_err < 4e-3
+
+
+@pytest.mark.parametrize("n", N_VALUES)
+def test_window_is_not_smeared(n):
+    """Window (Bi >= 32, s <= 5): against naive bilinear interpolation in (log Bi, delta)."""
+    rng = np.random.default_rng(RNG_SEED + 2)
+    Bi = np.exp(rng.uniform(np.log(32.0), np.log(1024.0), 20000))
+    s = np.exp(rng.uniform(np.log(0.05), np.log(5.0), Bi.size))
+    delta = s / window_coordinate(1.0, n, Bi)
+    i = list(N_VALUES).index(n)
+    grid = (np.log(TABLE["Bi"].values), TABLE["delta"].values)
+    pts = np.column_stack([np.log(Bi), delta])
+    Lx = RegularGridInterpolator(grid, TABLE["Fx"].values[i])(pts)
+    Lz = RegularGridInterpolator(grid, TABLE["Fz"].values[i])(pts)
+    Tx, Tz = synthetic_forces(delta, n, Bi)
+    naive = np.max(np.abs(Lx / Tx - 1))
+    naive_f = np.max(np.abs(np.arctan(Lx / Lz) - np.arctan(Tx / Tz)))
+    ex, _, ef = _errors(LAW, delta, n, Bi)
+    print(f"n = {n} window: Fx err {ex:.2e} vs bilinear {naive:.2e} (ratio {naive / ex:.0f}); "
+          f"delta_f {ef:.2e} vs {naive_f:.2e} rad")
+    assert ex < 1e-2 and naive / ex > 20 and naive_f / ef > 10

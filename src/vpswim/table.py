@@ -9,12 +9,14 @@ radius r_y(theta) on :data:`THETA_Y`. The workflow writes one
 from __future__ import annotations
 
 import json
+import warnings
 from collections.abc import Iterable, Mapping
 
 import numpy as np
 import xarray as xr
 
 from vpswim._checks import ParameterError
+from vpswim.asymptotics.cylinder import alpha_n
 from vpswim.cylinder.solution import CylinderSolution
 from vpswim.io import provenance
 
@@ -196,3 +198,357 @@ def validate_table(ds: xr.Dataset) -> None:
     theta = ds["theta"].values
     if theta.shape != THETA_Y.shape or not np.allclose(theta, THETA_Y, atol=1e-9):
         raise TableError("force-table theta must be linspace(0, pi, 33)")
+
+
+# --------------------------------------------------------------------------- interpolation
+
+#: Saturation scale of the window model beyond Bi_max: delta_f ~ atan(s/2) (figure 8) levels
+#: off near pi/3 (A.3) at s = 2 tan(pi/3).
+S_PLATEAU = 2.0 * np.sqrt(3.0)
+_MIRRORED = 3  # nodes reflected across delta = 0 and delta = pi/2
+#: Angle below which interpolation across Bi follows the window (ForceTable._interp).
+DELTA_SHEAR = 0.2
+
+
+class ForceTable:
+    """The force law ``law(delta, n, Bi) -> (Fx, Fz)`` (0 <= delta <= pi/2) over a force table.
+
+    Interpolation (per tabulated n). Fx and Fz are written as
+    Fx = -sin(delta) exp(Q_x), Fz = -cos(delta) exp(Q_z): Q_x and Q_z are even about
+    delta = 0 and pi/2 (the symmetries of :func:`vpswim.forcelaw.extend`), so the
+    nodes nearest each end are reflected across it, and the 0/0 ends (Fx at 0, Fz at
+    pi/2) are never used. Q_x, Q_z are interpolated by PCHIP (monotone cubic) in
+    eta = asinh(delta/delta_0), delta_0 the smallest positive tabulated delta, along
+    each Bi row, then by PCHIP in log Bi. In (log Bi, log delta) the reorientation
+    window delta ~ Bi^(-2/(n+1)) (2.9) is a straight band of O(1) width across which
+    Q_x bends from slope 0 (Fx proportional to delta) to slope -1 (Fx ~ Bi f_x): a
+    delta grid log-spaced through the window (a few nodes per factor e) resolves it.
+    Across Bi the rows are read along curves of constant s = alpha_n Bi^(2/(n+1))
+    delta at small delta, turning to delta = const for delta >> DELTA_SHEAR (see
+    ``_interp``), so the window is not smeared between tabulated Bi.
+
+    n: a tabulated n is used exactly; between tabulated values the forces are
+    linear in n (which blends two windows rather than moving one: tabulate the n
+    you need). Outside [n_min, n_max]: :class:`ParameterError`.
+
+    Extrapolation in Bi (§2.1), continuous at the table's edges. Below Bi_min the
+    edge values are scaled by phi(Bi)/phi(Bi_min) with phi = 1/log(1/Bi) for n = 1
+    (2.7; needs Bi_min < 1), 1 for n < 1 (a finite limit) and Bi^(1-1/n) for n > 1.
+    Above Bi_max, Fz is proportional to Bi, and Fx to Bi M(s)/M(s_max), where
+    s = alpha_n Bi^(2/(n+1)) delta, s_max its value at Bi_max and
+    M(s) = s/sqrt(s^2 + S_PLATEAU^2): Fx ~ Bi outside the window and Fx grows as
+    Bi^((n+3)/(n+1)) delta inside it, as in (2.9a).
+
+    Parameters
+    ----------
+    ds
+        A table in the schema of :func:`validate_table`.
+    mask_unconverged
+        If False (default) a point with ``converged == 0`` raises
+        :class:`TableError`. If True such points are dropped and their values
+        re-interpolated along delta from the converged neighbours (with a warning).
+    """
+
+    def __init__(self, ds: xr.Dataset, *, mask_unconverged: bool = False) -> None:
+        validate_table(ds)
+        self.ds = ds
+        self.n_values = np.asarray(ds["n"].values, float)
+        Bi = np.asarray(ds["Bi"].values, float)
+        self.bi_range = (float(Bi[0]), float(Bi[-1]))
+        self._log_Bi = np.log(Bi)
+        delta = np.asarray(ds["delta"].values, float)
+        if not np.any(delta > 0) or delta.size < 2:
+            raise TableError("force table needs at least two delta values, one of them > 0")
+        self._delta0 = float(delta[delta > 0][0])
+        good = ds["converged"].values == 1
+        if not good.all():
+            self._report_unconverged(good, mask_unconverged)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q_x = np.log(-ds["Fx"].values / np.sin(delta))
+            q_z = np.log(-ds["Fz"].values / np.cos(delta))
+            q_r = np.log(ds["r_yield"].values)
+        on_x, on_z = delta > 0, delta < np.pi / 2 - 1e-12
+        self._check_finite(q_x[..., on_x], good[..., on_x], "Fx", "< 0 for delta > 0")
+        self._check_finite(q_z[..., on_z], good[..., on_z], "Fz", "< 0 for delta < pi/2")
+        self._eta_x, self._q_x = _mirrored_nodes(delta, self._delta0, q_x, on_x, good)
+        self._eta_z, self._q_z = _mirrored_nodes(delta, self._delta0, q_z, on_z, good)
+        self._eta_r = self._eta(delta)
+        self._q_r = _fill_rows(self._eta_r, q_r, good)
+        self._d_x, self._d_z, self._d_r = (
+            _pchip_slopes(e, q) for e, q in
+            ((self._eta_x, self._q_x), (self._eta_z, self._q_z), (self._eta_r, self._q_r))
+        )
+
+    @classmethod
+    def from_netcdf(cls, path, *, mask_unconverged: bool = False) -> ForceTable:
+        """Read a table with :func:`vpswim.io.read_netcdf` (ParameterError if unreadable)."""
+        from vpswim.io import read_netcdf
+
+        return cls(read_netcdf(path), mask_unconverged=mask_unconverged)
+
+    # ----------------------------------------------------------------- public evaluation
+
+    def __call__(
+        self, delta: np.typing.ArrayLike, n: np.typing.ArrayLike, Bi: np.typing.ArrayLike
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Drag (Fx, Fz) at 0 <= delta <= pi/2, Bi >= 0 (finite), n in the table's range."""
+        delta, n, Bi = self._check_query(delta, n, Bi)
+        Fx, Fz = np.empty(delta.shape), np.empty(delta.shape)
+        for nv in np.unique(n):
+            sel = n == nv
+            Fx[sel], Fz[sel] = self._blend_n(nv, lambda i, d=delta[sel], b=Bi[sel]:
+                                             self._forces(i, d, b))
+        return Fx, Fz
+
+    def r_yield(
+        self, delta: np.typing.ArrayLike, n: np.typing.ArrayLike, Bi: np.typing.ArrayLike
+    ) -> np.ndarray:
+        """Outer yield radius on :data:`THETA_Y`, shape ``broadcast(delta, n, Bi).shape + (33,)``.
+
+        log r_y is interpolated as the forces are; NaN (yielded up to R) spreads to the
+        interpolation stencil. Bi must lie in the table's range (no extrapolation).
+        """
+        delta, n, Bi = self._check_query(delta, n, Bi)
+        lo, hi = self.bi_range
+        if np.any((Bi < lo) | (Bi > hi)):
+            raise ParameterError(f"Bi must lie in the table's range [{lo:g}, {hi:g}] for r_yield")
+        out = np.empty(delta.shape + THETA_Y.shape)
+        for nv in np.unique(n):
+            sel = n == nv
+            (out[sel],) = self._blend_n(nv, lambda i, d=delta[sel], b=Bi[sel]:
+                                        (self._r_yield(i, d, b),))
+        return out
+
+    # ----------------------------------------------------------------- internals
+
+    def _eta(self, delta: np.ndarray) -> np.ndarray:
+        return np.arcsinh(delta / self._delta0)
+
+    def _check_query(self, delta, n, Bi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        delta, n, Bi = np.broadcast_arrays(*(np.asarray(x, float) for x in (delta, n, Bi)))
+        if np.any(~(delta >= -1e-12) | ~(delta <= np.pi / 2 + 1e-12)):
+            raise ParameterError("delta must lie in [0, pi/2] (forcelaw.extend gives other angles)")
+        if np.any(~(Bi >= 0) | ~np.isfinite(Bi)):
+            raise ParameterError("Bi must be finite and >= 0")
+        lo, hi = self.n_values[0], self.n_values[-1]
+        if np.any(~(n >= lo * (1 - 1e-12)) | ~(n <= hi * (1 + 1e-12))):
+            raise ParameterError(f"n must lie in the table's range [{lo:g}, {hi:g}]")
+        return np.clip(delta, 0.0, np.pi / 2), n, Bi
+
+    def _blend_n(self, n: float, at) -> tuple[np.ndarray, ...]:
+        """``at(i)`` for tabulated n_i, linear in n between neighbouring tabulated values."""
+        k = int(np.searchsorted(self.n_values, n))
+        for i in (k - 1, k):
+            if 0 <= i < self.n_values.size and abs(self.n_values[i] - n) <= 1e-12 * n:
+                return at(i)
+        t = (n - self.n_values[k - 1]) / (self.n_values[k] - self.n_values[k - 1])
+        return tuple((1 - t) * a + t * b for a, b in zip(at(k - 1), at(k), strict=True))
+
+    def _forces(self, i: int, delta: np.ndarray, Bi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        n = float(self.n_values[i])
+        lo, hi = self.bi_range
+        with np.errstate(divide="ignore"):
+            b = np.clip(np.log(Bi), self._log_Bi[0], self._log_Bi[-1])
+        q_x, q_z = self._interp(i, delta, b, (self._eta_x, self._q_x, self._d_x),
+                                (self._eta_z, self._q_z, self._d_z))
+        Fx, Fz = -np.sin(delta) * np.exp(q_x), -np.cos(delta) * np.exp(q_z)
+        low, high = Bi < lo, Bi > hi
+        if np.any(low):
+            scale = self._low_bi_scale(n, Bi[low])
+            Fx[low] *= scale
+            Fz[low] *= scale
+        if np.any(high):
+            ratio = Bi[high] / hi
+            r = ratio ** (2.0 / (n + 1.0))
+            s_max = alpha_n(n) * hi ** (2.0 / (n + 1.0)) * delta[high]
+            Fx[high] *= ratio * r * np.hypot(s_max, S_PLATEAU) / np.hypot(r * s_max, S_PLATEAU)
+            Fz[high] *= ratio
+        return Fx, Fz
+
+    def _low_bi_scale(self, n: float, Bi: np.ndarray) -> np.ndarray:
+        """phi(Bi)/phi(Bi_min) for the low-Bi limits of §2.1 (class docstring)."""
+        lo = self.bi_range[0]
+        if abs(n - 1.0) <= 1e-12:
+            if lo >= 1.0:
+                raise ParameterError(
+                    f"Bi must be >= {lo:g} for n = 1: the low-Bi limit (2.7) needs a table "
+                    "reaching Bi < 1"
+                )
+            with np.errstate(divide="ignore"):
+                return np.log(1.0 / lo) / np.log(1.0 / Bi)
+        if n < 1.0:
+            return np.ones_like(Bi)
+        return (Bi / lo) ** (1.0 - 1.0 / n)
+
+    def _r_yield(self, i: int, delta: np.ndarray, Bi: np.ndarray) -> np.ndarray:
+        (q,) = self._interp(i, delta, np.log(Bi), (self._eta_r, self._q_r, self._d_r))
+        return np.exp(q)
+
+    def _interp(self, i: int, delta, b, *tables) -> list[np.ndarray]:
+        """Tensor-product PCHIP for tabulated n_i: along eta in each Bi row, then along log Bi.
+
+        Each table is ``(nodes, q, d)``: eta-nodes, values and eta-slopes of shape
+        (eta, Bi, ...). Row j is read at delta_j = delta (Bi/Bi_j)^(p W(delta)),
+        p = 2/(n+1), W = cos^2(delta) / (1 + (delta/DELTA_SHEAR)^2): near delta = 0 the
+        curves followed across Bi are those of constant s = alpha_n Bi^(2/(n+1)) delta,
+        along which the window (2.9) does not move; for delta >> DELTA_SHEAR they are
+        delta = const. Returns one array of shape ``delta.shape + q.shape[2:]`` per table.
+        """
+        x = self._log_Bi
+        k = np.clip(np.searchsorted(x, b, side="right") - 1, 0, max(x.size - 2, 0))
+        rows = np.clip(k[:, None] + np.arange(-1, 3), 0, x.size - 1)  # the Bi stencil
+        p = 2.0 / (self.n_values[i] + 1.0)
+        W = np.cos(delta) ** 2 / (1.0 + (delta / DELTA_SHEAR) ** 2)
+        delta_j = delta[:, None] * np.exp(p * W[:, None] * (b[:, None] - x[rows]))
+        eta = self._eta(np.clip(delta_j, 0.0, np.pi / 2))
+        return [_local_pchip(x, k, _pchip_eval(nodes, q[:, i], d[:, i], eta, rows), b)
+                for nodes, q, d in tables]
+
+    def _report_unconverged(self, good: np.ndarray, mask: bool) -> None:
+        bad = np.argwhere(~good)
+        where = ", ".join(
+            _fmt(tuple(float(self.ds[c].values[j]) for c, j in zip(_GRID, idx, strict=True)))
+            for idx in bad[:10]
+        ) + (", ..." if len(bad) > 10 else "")
+        if not mask:
+            raise TableError(
+                f"force table has {len(bad)} unconverged point(s) (n, Bi, delta) = {where}; "
+                "re-solve them or pass mask_unconverged=True"
+            )
+        warnings.warn(
+            f"ForceTable: masked {len(bad)} unconverged point(s), re-interpolated along delta "
+            f"from converged neighbours: (n, Bi, delta) = {where}",
+            stacklevel=3,
+        )
+
+    def _check_finite(self, q: np.ndarray, good: np.ndarray, name: str, rule: str) -> None:
+        bad = np.argwhere(good & ~np.isfinite(q))
+        if bad.size:
+            i, j, _ = bad[0]
+            raise TableError(
+                f"force table: {name} must be finite and {rule}; fails at "
+                f"n = {self.n_values[i]:g}, Bi = {np.exp(self._log_Bi[j]):g}"
+            )
+
+
+def _fill_rows(eta: np.ndarray, q: np.ndarray, good: np.ndarray) -> np.ndarray:
+    """Move delta to the front and re-interpolate (PCHIP in eta) the points not ``good``.
+
+    ``q`` has shape (n, Bi, delta, ...); returns shape (delta, n, Bi, ...).
+    """
+    q = np.moveaxis(np.array(q, float), 2, 0)
+    good = np.moveaxis(good, 2, 0)
+    for i, j in zip(*np.nonzero(~good.all(axis=0)), strict=True):
+        ok = good[:, i, j]
+        if ok.sum() < 2:
+            raise TableError(
+                f"force table: fewer than two converged delta values at (n, Bi) index ({i}, {j})"
+            )
+        e, known = eta[ok], q[ok, i, j][:, None]
+        fill = _pchip_eval(e, known, _pchip_slopes(e, known), eta[~ok][:, None])
+        q[~ok, i, j] = fill[:, 0]
+    return q
+
+
+def _mirrored_nodes(
+    delta: np.ndarray, delta0: float, q: np.ndarray, on: np.ndarray, good: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """eta-nodes where Q is defined (``on``) plus reflections across delta = 0 and pi/2.
+
+    Q is even about both ends (see :class:`ForceTable`), so the nodes nearest each end
+    are reflected: delta -> -delta and delta -> pi - delta. Returns the ascending
+    nodes eta = asinh(delta/delta0) and the values, delta moved to the front.
+    """
+    d = delta[on]
+    q = _fill_rows(np.arcsinh(d / delta0), q[:, :, on], good[:, :, on])
+    m = min(_MIRRORED, d.size)
+    lo = np.nonzero(d[:m] > 0)[0]
+    hi = d.size - m + np.nonzero(d[-m:] < np.pi / 2 - 1e-12)[0]
+    nodes = np.concatenate([-d[lo][::-1], d, np.pi - d[hi][::-1]])
+    return np.arcsinh(nodes / delta0), np.concatenate([q[lo][::-1], q, q[hi][::-1]])
+
+
+def _pchip_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Fritsch-Carlson/Butland node slopes of the monotone cubic (as scipy's PCHIP) along axis 0.
+
+    A NaN value gives zero slopes at its neighbours, so it only spoils the intervals
+    that touch it.
+    """
+    y = np.asarray(y, float)
+    if x.size == 1:
+        return np.zeros_like(y)
+    h = np.diff(x).reshape((-1,) + (1,) * (y.ndim - 1))
+    m = np.diff(y, axis=0) / h
+    if x.size == 2:
+        return np.concatenate([m, m])
+    d = np.empty_like(y)
+    d[1:-1] = _inner_slope(h[:-1], h[1:], m[:-1], m[1:])
+    d[0] = _edge_slope(h[0], h[1], m[0], m[1])
+    d[-1] = _edge_slope(h[-1], h[-2], m[-1], m[-2])
+    return d
+
+
+def _inner_slope(h0, h1, m0, m1) -> np.ndarray:
+    """Weighted harmonic mean of the secants m0, m1 (0 at an extremum)."""
+    w1, w2 = 2 * h1 + h0, h1 + 2 * h0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(np.sign(m0) * np.sign(m1) > 0, (w1 + w2) / (w1 / m0 + w2 / m1), 0.0)
+
+
+def _edge_slope(h0, h1, m0, m1) -> np.ndarray:
+    """One-sided three-point end slope, limited to keep the cubic monotone (scipy's rule)."""
+    d = ((2 * h0 + h1) * m0 - h0 * m1) / (h0 + h1)
+    d = np.where(np.sign(d) != np.sign(m0), 0.0, d)
+    return np.where((np.sign(m0) != np.sign(m1)) & (np.abs(d) > 3 * np.abs(m0)), 3 * m0, d)
+
+
+def _hermite(x0, h, y0, y1, d0, d1, xq) -> np.ndarray:
+    """Cubic Hermite on [x0, x0 + h] with end values y0, y1 and end slopes d0, d1."""
+    t = (xq - x0) / h
+    return ((1 + 2 * t) * (1 - t) ** 2 * y0 + t * (1 - t) ** 2 * h * d0
+            + t**2 * (3 - 2 * t) * y1 + t**2 * (t - 1) * h * d1)
+
+
+def _pchip_eval(
+    x: np.ndarray, y: np.ndarray, d: np.ndarray, xq: np.ndarray, cols: np.ndarray | None = None
+) -> np.ndarray:
+    """Columns ``cols`` of ``y`` (shape (N, R, ...), slopes ``d``) by PCHIP at ``xq``.
+
+    ``xq`` (clipped to [x[0], x[-1]]) and ``cols`` (default: every column) have shape
+    (M, C); returns (M, C, ...).
+    """
+    xq = np.clip(xq, x[0], x[-1])
+    cols = np.arange(y.shape[1])[None, :] if cols is None else cols
+    ext = (...,) + (None,) * (y.ndim - 2)
+    if x.size == 1:
+        return y[0][cols] + 0.0 * xq[ext]
+    k = np.clip(np.searchsorted(x, xq, side="right") - 1, 0, x.size - 2)
+    x0, h = x[k][ext], (x[k + 1] - x[k])[ext]
+    return _hermite(x0, h, y[k, cols], y[k + 1, cols], d[k, cols], d[k + 1, cols], xq[ext])
+
+
+def _local_pchip(x: np.ndarray, k: np.ndarray, ys: np.ndarray, xq: np.ndarray) -> np.ndarray:
+    """PCHIP at ``xq`` in interval k of the nodes x, from the values on the stencil rows.
+
+    ``ys`` (shape (M, 4, ...)) holds the values at rows clip(k-1 ... k+2); the slopes at
+    rows k and k+1 are those of :func:`_pchip_slopes` on the full column, so the result
+    equals full-column PCHIP. Returns (M, ...).
+    """
+    if x.size == 1:
+        return ys[:, 0]
+    xq = np.clip(xq, x[0], x[-1])
+    idx = np.clip(k[:, None] + np.arange(-1, 3), 0, x.size - 1)
+    ext = (...,) + (None,) * (ys.ndim - 2)
+    xs = x[idx]
+    h = [(xs[:, c + 1] - xs[:, c])[ext] for c in range(3)]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        m = [(ys[:, c + 1] - ys[:, c]) / h[c] for c in range(3)]
+        if x.size == 2:
+            d0 = d1 = m[1]
+        else:
+            first, last = (k == 0)[ext], (k + 1 == x.size - 1)[ext]
+            d0 = np.where(first, _edge_slope(h[1], h[2], m[1], m[2]),
+                          _inner_slope(h[0], h[1], m[0], m[1]))
+            d1 = np.where(last, _edge_slope(h[1], h[0], m[1], m[0]),
+                          _inner_slope(h[1], h[2], m[1], m[2]))
+    return _hermite(xs[:, 1][ext], h[1], ys[:, 1], ys[:, 2], d0, d1, xq[ext])
