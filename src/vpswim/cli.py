@@ -118,19 +118,23 @@ def _cylinder(args: argparse.Namespace) -> dict:
 
 def _print(result: dict, as_json: bool) -> None:
     if as_json:
-        print(json.dumps(result, separators=(",", ":"), default=_jsonable))
+        print(json.dumps(_finite(result), separators=(",", ":"), allow_nan=False, default=str))
         return
     for key, value in result.items():
         print(f"{key:>12s}  {value:.8g}" if isinstance(value, float) else f"{key:>12s}  {value}")
 
 
-def _jsonable(x):
+def _finite(x):
+    """JSON-safe copy: NumPy scalars to Python, NaN/inf to null."""
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_finite(v) for v in x]
+    if hasattr(x, "item"):
+        x = x.item()
     if isinstance(x, float) and not math.isfinite(x):
         return None
-    try:
-        return x.item()
-    except AttributeError:
-        return str(x)
+    return x
 
 
 def main(argv: Sequence[str] | None = None) -> int:
