@@ -8,10 +8,10 @@ evaluated with :func:`vpswim.kinematics.quarter_period_rule`.
 
 from __future__ import annotations
 
+import functools
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
-from datetime import UTC, datetime
 from typing import Any
 
 import numpy as np
@@ -23,6 +23,7 @@ from tqdm.auto import tqdm
 
 from vpswim._checks import require_range
 from vpswim.forcelaw import ForceLaw, extend
+from vpswim.io import provenance
 from vpswim.kinematics import (
     arclength,
     axial_and_normal_speed,
@@ -60,7 +61,7 @@ class SwimResult:
     n, B_s, a
         Power-law index, swimmer Bingham number (2.11), amplitude.
     iterations
-        Function evaluations of the root finder.
+        Evaluations of the thrust integral (2.19) (bracketing and Brent).
     residual
         The thrust integral (2.19) at W_s.
     """
@@ -88,6 +89,31 @@ def _integrands(
     return Vn * (Fz - Fx * np.tan(Phi)), Vn * Fz / np.cos(Phi)
 
 
+def thrust_and_power(
+    W_s: ArrayLike,
+    Phi: np.ndarray,
+    Q: ArrayLike,
+    n: float,
+    B_s: ArrayLike,
+    law: ForceLaw,
+    weights: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The net axial force (2.19) and the dissipation rate P (2.20) at speed ``W_s``.
+
+    The force vanishes at the swimming speed; P = -Q int V^n Fz / cos Phi dzeta
+    is the power only there (the second form of (2.20) uses (2.19)).
+
+    ``Phi`` holds the slope angles at the nodes of a quarter-period rule on its
+    last axis and ``weights`` that rule's weights (default: those of
+    :func:`quarter_period_rule`); ``W_s``, ``Q`` and ``B_s`` broadcast against
+    ``Phi[..., 0]``.
+    """
+    w = quarter_period_rule()[1] if weights is None else weights
+    col = np.expand_dims
+    force, dissipation = _integrands(col(W_s, -1), Phi, col(Q, -1), n, col(B_s, -1), law)
+    return period_integral(force, w), -np.asarray(Q) * period_integral(dissipation, w)
+
+
 def thrust(
     W_s: ArrayLike,
     Phi: np.ndarray,
@@ -97,36 +123,8 @@ def thrust(
     law: ForceLaw,
     weights: np.ndarray | None = None,
 ) -> np.ndarray:
-    """The net axial force (2.19) on the swimmer, zero at the swimming speed.
-
-    ``Phi`` holds the slope angles at the nodes of a quarter-period rule on its
-    last axis and ``weights`` that rule's weights (default: those of
-    :func:`quarter_period_rule`); ``W_s``, ``Q`` and ``B_s`` broadcast against
-    ``Phi[..., 0]``.
-    """
-    w = quarter_period_rule()[1] if weights is None else weights
-    col = np.expand_dims
-    force, _ = _integrands(col(W_s, -1), Phi, col(Q, -1), n, col(B_s, -1), law)
-    return period_integral(force, w)
-
-
-def power(
-    W_s: ArrayLike,
-    Phi: np.ndarray,
-    Q: ArrayLike,
-    n: float,
-    B_s: ArrayLike,
-    law: ForceLaw,
-    weights: np.ndarray | None = None,
-) -> np.ndarray:
-    """The dissipation rate P = -Q int V^n Fz / cos Phi dzeta (2.20), valid where (2.19) holds.
-
-    Arguments as for :func:`thrust`.
-    """
-    w = quarter_period_rule()[1] if weights is None else weights
-    col = np.expand_dims
-    _, dissipation = _integrands(col(W_s, -1), Phi, col(Q, -1), n, col(B_s, -1), law)
-    return -np.asarray(Q) * period_integral(dissipation, w)
+    """The net axial force (2.19); arguments as for :func:`thrust_and_power`."""
+    return thrust_and_power(W_s, Phi, Q, n, B_s, law, weights)[0]
 
 
 def efficiency(
@@ -165,17 +163,23 @@ def swim(waveform: Waveform, n: float, B_s: float, law: ForceLaw) -> SwimResult:
     Phi = slope_angle(waveform, zeta)
     Q = arclength(waveform)
 
+    @functools.cache
+    def balance(W: float) -> tuple[float, float]:
+        force, P = thrust_and_power(W, Phi, Q, n, B_s, law)
+        return float(force), float(P)
+
     def f(W: float) -> float:
-        return float(thrust(W, Phi, Q, n, B_s, law))
+        return balance(W)[0]
 
     lo, hi = _bracket(f, Q)
     if lo is None:
         return SwimResult(np.nan, np.nan, np.nan, Q, False, n, B_s, waveform.amplitude, 0, np.nan)
     W, info = brentq(f, lo, hi, xtol=W_TOL, rtol=1e-13, full_output=True, disp=False)
-    P = float(power(W, Phi, Q, n, B_s, law))
+    W = float(W)
+    residual, P = balance(W)
     eta = float(efficiency(W, Q, P, n, B_s, law))
-    return SwimResult(float(W), P, eta, Q, bool(info.converged), n, B_s, waveform.amplitude,
-                      int(info.function_calls), f(W))
+    return SwimResult(W, P, eta, Q, bool(info.converged), n, B_s, waveform.amplitude,
+                      balance.cache_info().misses, residual)
 
 
 def _bracket(f, Q: float) -> tuple[float | None, float]:
@@ -183,12 +187,14 @@ def _bracket(f, Q: float) -> tuple[float | None, float]:
 
     At W_s = 1 every segment moves axially at speed Q, so the thrust is the axial
     drag Q^n Fz(0) < 0; far below 1 - Q the body is pushed backwards through
-    the fluid and the thrust is positive.
+    the fluid and the thrust is positive. The first trial, W_s = 1 - Q (every
+    point of the body moving backwards in the laboratory frame), already
+    brackets the root for the laws of §2.1.
     """
     hi = 1.0
     if f(hi) > 0:
         return None, hi
-    for k in range(1, MAX_EXPANSIONS + 1):
+    for k in range(MAX_EXPANSIONS + 1):
         lo = 1.0 - 2.0**k * Q
         if f(lo) >= 0:
             return lo, hi
@@ -207,7 +213,7 @@ def _solve_many(Phi: np.ndarray, Q: np.ndarray, n: float, B_s: float, law: Force
     lo = np.full_like(Q, np.nan)
     ok = f(hi, rows) <= 0
     todo = ok.copy()
-    for k in range(1, MAX_EXPANSIONS + 1):
+    for k in range(MAX_EXPANSIONS + 1):
         if not todo.any():
             break
         trial = 1.0 - 2.0**k * Q[todo]
@@ -236,6 +242,7 @@ def sweep(
     *,
     waveform_params: dict[str, Any] | None = None,
     force_law: str | None = None,
+    config: dict | None = None,
     progress: bool = True,
 ) -> xr.Dataset:
     """Solve the swimmer on the grid n x B_s x a (docs/architecture.md, "Swimmer sweeps").
@@ -251,6 +258,9 @@ def sweep(
     force_law
         Its description for the ``force_law`` attribute (default: ``law.name``,
         else ``law.path``, else the class name).
+    config
+        The configuration that asked for the sweep, recorded in the provenance
+        attributes (:func:`vpswim.io.provenance`).
     progress
         Show a tqdm bar over the (n, B_s) pairs.
 
@@ -276,7 +286,8 @@ def sweep(
                 W[i, j], conv = _solve_many(Phi, Q, float(n), float(B_s), law)
                 converged[i, j] = conv
                 good = np.isfinite(W[i, j])
-                P[i, j, good] = power(W[i, j, good], Phi[good], Q[good], n, B_s, law)
+                _, P[i, j, good] = thrust_and_power(W[i, j, good], Phi[good], Q[good], n, B_s,
+                                                    law)
                 eta[i, j, good] = efficiency(W[i, j, good], Q[good], P[i, j, good], n, B_s, law)
                 bar.update()
     dims = ("n", "B_s", "a")
@@ -297,14 +308,12 @@ def sweep(
         },
     )
     ds.attrs.update(_attributes(waveforms[0] if waveforms else None, waveform_name, params, law,
-                                force_law))
+                                force_law, config))
     return ds
 
 
 def _attributes(waveform: Waveform | None, name: str, params: dict, law: ForceLaw,
-                force_law: str | None) -> dict[str, str]:
-    from vpswim import __version__
-
+                force_law: str | None, config: dict | None) -> dict[str, str]:
     if force_law is None:
         force_law = str(getattr(law, "name", None) or getattr(law, "path", None)
                         or type(law).__name__)
@@ -315,9 +324,8 @@ def _attributes(waveform: Waveform | None, name: str, params: dict, law: ForceLa
         "waveform": name,
         "waveform_params": json.dumps(full, sort_keys=True),
         "force_law": force_law,
-        "vpswim_version": __version__,
-        "created": datetime.now(UTC).isoformat(timespec="seconds"),
+        **provenance(config),
     }
 
 
-__all__ = ["SwimResult", "swim", "sweep", "thrust", "power", "efficiency"]
+__all__ = ["SwimResult", "swim", "sweep", "thrust", "thrust_and_power", "efficiency"]
