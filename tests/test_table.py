@@ -18,7 +18,15 @@ from synthetic import (
     window_delta_grid,
 )
 
-from vpswim.asymptotics.cylinder import window_coordinate
+from vpswim import ParameterError
+from vpswim.asymptotics.cylinder import (
+    newtonian_forces,
+    powerlaw_axial_force,
+    window_coordinate,
+    window_force_angle,
+    window_forces,
+)
+from vpswim.forcelaw import extend
 from vpswim.io import read_netcdf, write_netcdf_atomic
 from vpswim.table import (
     SCHEMA,
@@ -203,3 +211,177 @@ def test_window_is_not_smeared(n):
     print(f"n = {n} window: Fx err {ex:.2e} vs bilinear {naive:.2e} (ratio {naive / ex:.0f}); "
           f"delta_f {ef:.2e} vs {naive_f:.2e} rad")
     assert ex < 1e-2 and naive / ex > 20 and naive_f / ef > 10
+
+
+# --------------------------------------------------------------------------- extrapolation
+
+EDGE_DELTA = TABLE["delta"].values
+
+
+@pytest.mark.parametrize("n", N_VALUES)
+@pytest.mark.parametrize("edge", [0, -1])
+def test_extrapolation_is_continuous_at_the_table_edges(n, edge):
+    Bi_edge = TABLE["Bi"].values[edge]
+    eps = 1e-7
+    inside = LAW(EDGE_DELTA, n, Bi_edge * (1 - eps if edge else 1 + eps))
+    outside = LAW(EDGE_DELTA, n, Bi_edge * (1 + eps if edge else 1 - eps))
+    for a, b in zip(inside, outside, strict=True):
+        np.testing.assert_allclose(b, a, rtol=20 * eps, atol=1e-12 * np.abs(a).max())
+
+
+def test_low_bi_limits_of_section_2_1():
+    lo = TABLE["Bi"].values[0]
+    Bi = lo * np.array([1e-1, 1e-3, 1e-6])
+    delta = EDGE_DELTA[1:-1, None]
+    # n = 1: the extrapolated forces follow (2.7), -2 pi / log(1/Bi) (2 sin delta, cos delta),
+    # up to the relative correction O(Bi log(1/Bi)) ~ 7e-3 the synthetic law has at Bi_min
+    Fx, Fz = LAW(delta, 1.0, Bi)
+    Nx, Nz = newtonian_forces(delta, Bi)
+    np.testing.assert_allclose(Fx, Nx, rtol=1e-2)
+    np.testing.assert_allclose(Fz, Nz, rtol=1e-2)
+    # and exactly its Bi-dependence: F / (2.7) does not change with Bi below the table
+    assert np.ptp(Fx / Nx, axis=1).max() < 1e-12 and np.ptp(Fz / Nz, axis=1).max() < 1e-12
+    # n < 1: a finite limit; n > 1: proportional to Bi^(1 - 1/n)
+    np.testing.assert_array_equal(LAW(delta, 0.5, Bi)[0], LAW(delta, 0.5, lo)[0] + 0 * Bi)
+    Fx2, Fz2 = LAW(delta, 2.0, Bi)
+    Ex2, Ez2 = LAW(delta, 2.0, lo)
+    np.testing.assert_allclose(Fx2, Ex2 * (Bi / lo) ** 0.5, rtol=1e-12)
+    np.testing.assert_allclose(Fz2, Ez2 * (Bi / lo) ** 0.5, rtol=1e-12)
+    # the axial power-law drag (2.8) at n = 1/2 is the synthetic law's finite limit
+    assert LAW(0.0, 0.5, 0.0)[1] == pytest.approx(powerlaw_axial_force(0.5), rel=2e-3)
+
+
+@pytest.mark.parametrize("n", N_VALUES)
+def test_high_bi_limits_of_section_2_1(n):
+    hi = TABLE["Bi"].values[-1]
+    Bi = hi * np.array([10.0, 1e3, 1e5])
+    # outside the window: F proportional to Bi (Fx up to M(s_max) - 1 = O(s_max^-2) < 1e-5)
+    Fx, Fz = LAW(1.0, n, Bi)
+    Ex, Ez = LAW(1.0, n, hi)
+    np.testing.assert_allclose(Fz, Ez * Bi / hi, rtol=1e-12)
+    np.testing.assert_allclose(Fx, Ex * Bi / hi, rtol=2e-5)
+    # deep inside the window: (2.9), and the force angle atan(s/2) of figure 8
+    s = np.array([1e-3, 1e-2, 1e-1])
+    delta = s / window_coordinate(1.0, n, Bi)
+    Fx, Fz = LAW(delta, n, Bi)
+    Wx, Wz = window_forces(delta, n, Bi)
+    assert np.all(np.abs(Fx / Wx - 1) < 2e-3 + 0.1 * s**2)
+    # Fz keeps the synthetic law's viscous correction at Bi_max: 1/32 for n = 1, 2
+    np.testing.assert_allclose(Fz, Wz, rtol=0.035)
+    np.testing.assert_allclose(np.arctan(Fx / Fz), window_force_angle(delta, n, Bi), rtol=0.035)
+
+
+@pytest.mark.parametrize("n", N_VALUES)
+def test_high_bi_extrapolation_against_the_synthetic_law(n):
+    """Bounded error: the model M(s) is not the synthetic tanh profile at s = O(S_PLATEAU), and
+    the synthetic viscous correction (3 % of Fz at Bi_max for n = 1, 2) decays beyond the table."""
+    hi = TABLE["Bi"].values[-1]
+    delta, Bi = np.meshgrid(EDGE_DELTA[1:], hi * np.array([2.0, 16.0, 1e3]))
+    ex, ez, ef = _errors(LAW, delta, n, Bi)
+    print(f"n = {n}, Bi in [2, 1000] Bi_max: Fx {ex:.2e}, Fz {ez:.2e}, delta_f {ef:.2e} rad")
+    assert ex < 0.1 and ez < 0.04 and ef < 0.06
+
+
+# --------------------------------------------------------------------------- unconverged points
+
+BAD = [(1, 15, 12), (1, 15, 13), (2, 3, 25)]
+
+
+def test_unconverged_points_raise_by_default():
+    with pytest.raises(TableError, match=r"3 unconverged point\(s\).*\(1, 32, ") as info:
+        ForceTable(synthetic_table(unconverged=BAD))
+    assert "mask_unconverged=True" in str(info.value) and "\n" not in str(info.value)
+
+
+def test_unconverged_points_masked_with_a_warning():
+    ds = synthetic_table(unconverged=BAD)  # their Fx, Fz are off by 50 %
+    with pytest.warns(UserWarning, match=r"masked 3 unconverged point\(s\).*\(2, 0.0078125, "):
+        law = ForceTable(ds, mask_unconverged=True)
+    for i, j, k in BAD:
+        n, Bi, delta = (float(ds[c].values[x]) for c, x in zip(("n", "Bi", "delta"), (i, j, k),
+                                                                strict=True))
+        Fx, Fz = law(delta, n, Bi)
+        Tx, Tz = synthetic_forces(delta, n, Bi)
+        assert abs(Fx / Tx - 1) < 2e-2 and abs(Fz / Tz - 1) < 2e-2
+
+
+# --------------------------------------------------------------------------- queries and n
+
+
+def test_law_broadcasts_and_matches_pointwise_calls():
+    delta, Bi = np.linspace(0, np.pi / 2, 4)[:, None], np.array([[1e-4, 0.3, 7.0, 1e5]])
+    Fx, Fz = LAW(delta, 1.0, Bi)
+    assert Fx.shape == Fz.shape == (4, 4)
+    assert np.all(Fx <= 0) and np.all(Fz <= 1e-12)
+    for a in range(4):
+        for b in range(4):
+            fx, fz = LAW(delta[a, 0], 1.0, Bi[0, b])
+            assert fx == Fx[a, b] and fz == Fz[a, b]
+
+
+def test_law_with_symmetry_extension():
+    delta = np.array([-2.0, -0.3, 0.3, 2.0])
+    Fx, Fz = extend(LAW, delta, 0.5, 3.0)
+    fx, fz = LAW(0.3, 0.5, 3.0)
+    gx, gz = LAW(np.pi - 2.0, 0.5, 3.0)
+    np.testing.assert_allclose(Fx, [-gx, -fx, fx, gx])
+    np.testing.assert_allclose(Fz, [-gz, fz, fz, -gz])
+
+
+def test_n_between_tabulated_values_is_linear_and_outside_is_an_error():
+    delta, Bi = np.array([0.01, 0.5]), np.array([0.05, 50.0])
+    a, b = LAW(delta, 0.5, Bi), LAW(delta, 1.0, Bi)
+    mid = LAW(delta, 0.625, Bi)
+    for m, x, y in zip(mid, a, b, strict=True):
+        np.testing.assert_allclose(m, 0.75 * x + 0.25 * y, rtol=1e-12)
+    n = np.array([0.5, 0.625])  # several n in one call
+    np.testing.assert_allclose(LAW(delta, n, Bi)[0], [a[0][0], mid[0][1]], rtol=1e-12)
+    with pytest.raises(ParameterError, match=r"\[0.5, 2\]"):
+        LAW(0.1, 2.5, 1.0)
+
+
+@pytest.mark.parametrize(
+    ("delta", "Bi", "words"),
+    [(-0.1, 1.0, "delta"), (1.6, 1.0, "delta"), (0.1, -1.0, "Bi"), (0.1, np.inf, "Bi"),
+     (np.nan, 1.0, "delta")],
+)
+def test_bad_queries_raise_parameter_error(delta, Bi, words):
+    with pytest.raises(ParameterError, match=words):
+        LAW(delta, 1.0, Bi)
+
+
+def test_n_1_low_bi_needs_a_table_reaching_bi_below_1():
+    law = ForceTable(synthetic_table(n_values=[1.0], Bi_values=[2.0, 4.0, 8.0]))
+    law(0.3, 1.0, 3.0)
+    with pytest.raises(ParameterError, match="Bi < 1"):
+        law(0.3, 1.0, 1.0)
+
+
+def test_from_netcdf(tmp_path):
+    path = write_netcdf_atomic(synthetic_table(n_values=[2.0], Bi_values=[0.1, 1, 10]),
+                               tmp_path / "t.nc")
+    law = ForceTable.from_netcdf(path)
+    assert law.bi_range == (0.1, 10.0) and list(law.n_values) == [2.0]
+    np.testing.assert_array_equal(law(0.2, 2.0, 3.0), ForceTable(read_netcdf(path))(0.2, 2.0, 3.0))
+    with pytest.raises(ParameterError, match="does not exist"):
+        ForceTable.from_netcdf(tmp_path / "missing.nc")
+    write_netcdf_atomic(_broken("missing"), tmp_path / "bad.nc")
+    with pytest.raises(TableError, match="energy_gap"):
+        ForceTable.from_netcdf(tmp_path / "bad.nc")
+
+
+# --------------------------------------------------------------------------- r_yield
+
+
+def test_r_yield_interpolates_the_yield_radius():
+    assert LAW.r_yield(0.3, 1.0, 2.0).shape == THETA_Y.shape
+    assert LAW.r_yield([0.3, 0.01], [1.0, 2.0], 2.0).shape == (2, THETA_Y.size)
+    node = LAW.r_yield(TABLE["delta"].values[20], 2.0, TABLE["Bi"].values[7])
+    np.testing.assert_allclose(node, TABLE["r_yield"].values[2, 7, 20], rtol=1e-12)
+    delta, Bi = _off_grid(TABLE, 2000, RNG_SEED + 3)
+    for n in N_VALUES:
+        err = np.abs(LAW.r_yield(delta, n, Bi) / synthetic_r_yield(delta, n, Bi) - 1).max()
+        print(f"n = {n}: r_yield max rel err {err:.2e}")
+        assert err < 2e-2
+    with pytest.raises(ParameterError, match="range"):
+        LAW.r_yield(0.3, 1.0, 1e6)
