@@ -142,3 +142,18 @@ def test_bad_parameters():
         swim(w, 0.0, 1.0, window_law)
     with pytest.raises(ParameterError):
         sweep("circle", [0.1], [1.0], [0.0], NEWTONIAN, progress=False)
+
+
+def test_swimmer_and_sheath_accept_a_force_table():
+    from synthetic import synthetic_forces, synthetic_table
+
+    from vpswim.sheath import yield_surfaces
+    from vpswim.table import ForceTable
+
+    table = ForceTable(synthetic_table(n_values=(1.0,)))
+    w = make_waveform("sine", 0.3)
+    r = swim(w, 1.0, 0.01, table)
+    exact = swim(w, 1.0, 0.01, synthetic_forces)
+    assert r.converged and r.W_s == pytest.approx(exact.W_s, abs=1e-3)
+    ys = yield_surfaces(w, 1.0, 0.01, r.W_s, table.r_yield, 40.0)
+    assert np.all(np.isfinite(ys.plus)) and np.all(np.isfinite(ys.out_of_plane))
