@@ -16,7 +16,7 @@ import numpy as np
 import xarray as xr
 
 from vpswim._checks import ParameterError
-from vpswim.asymptotics.cylinder import alpha_n
+from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder.solution import CylinderSolution
 from vpswim.io import provenance
 
@@ -360,7 +360,7 @@ class ForceTable:
         if np.any(high):
             ratio = Bi[high] / hi
             r = ratio ** (2.0 / (n + 1.0))
-            s_max = alpha_n(n) * hi ** (2.0 / (n + 1.0)) * delta[high]
+            s_max = window_coordinate(delta[high], n, hi)
             Fx[high] *= ratio * r * np.hypot(s_max, S_PLATEAU) / np.hypot(r * s_max, S_PLATEAU)
             Fz[high] *= ratio
         return Fx, Fz
@@ -434,7 +434,8 @@ class ForceTable:
 def _fill_rows(eta: np.ndarray, q: np.ndarray, good: np.ndarray) -> np.ndarray:
     """Move delta to the front and re-interpolate (PCHIP in eta) the points not ``good``.
 
-    ``q`` has shape (n, Bi, delta, ...); returns shape (delta, n, Bi, ...).
+    ``q`` has shape (n, Bi, delta, ...); returns shape (delta, n, Bi, ...). A row with
+    fewer than two good points raises :class:`TableError` naming its (n, Bi) indices.
     """
     q = np.moveaxis(np.array(q, float), 2, 0)
     good = np.moveaxis(good, 2, 0)
@@ -442,7 +443,7 @@ def _fill_rows(eta: np.ndarray, q: np.ndarray, good: np.ndarray) -> np.ndarray:
         ok = good[:, i, j]
         if ok.sum() < 2:
             raise TableError(
-                f"force table: fewer than two converged delta values at (n, Bi) index ({i}, {j})"
+                f"force table: fewer than two usable delta values at (n, Bi) index ({i}, {j})"
             )
         e, known = eta[ok], q[ok, i, j][:, None]
         fill = _pchip_eval(e, known, _pchip_slopes(e, known), eta[~ok][:, None])
