@@ -157,3 +157,14 @@ def test_swimmer_and_sheath_accept_a_force_table():
     assert r.converged and r.W_s == pytest.approx(exact.W_s, abs=1e-3)
     ys = yield_surfaces(w, 1.0, 0.01, r.W_s, table.r_yield, 40.0)
     assert np.all(np.isfinite(ys.plus)) and np.all(np.isfinite(ys.out_of_plane))
+
+
+def test_unbracketed_root_is_reported_not_raised():
+    def pushing(delta, n, Bi):  # an unphysical law: axial "drag" pushes the body forwards
+        return -np.sin(delta) * np.ones_like(Bi), np.cos(delta) * np.ones_like(Bi)
+
+    r = swim(make_waveform("sine", 0.1), 1.0, 1.0, pushing)
+    assert not r.converged and np.isnan(r.W_s)
+    ds = sweep("sine", [0.1, 0.2], [1.0], [1.0], pushing, progress=False)
+    assert not ds.converged.values.any() and np.isnan(ds.W_s.values).all()
+    assert "config" not in ds.attrs and ds.attrs["git_hash"]

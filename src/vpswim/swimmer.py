@@ -134,6 +134,12 @@ def efficiency(
 
     As W_s -> 0, |W_s|^(n+1) |Fz| -> 0 (like 2 pi B_s |W_s| in the plastic limit),
     so eta = 0 is returned where |W_s|^n underflows.
+
+    With the Newtonian law (2.7) the logarithm log Bi^-1 in the numerator (at
+    Bi = B_s / |W_s|) and in P (at Bi = B_s / V) differ only by log(V / |W_s|),
+    which is of relative order 1 / log B_s^-1 as Bi -> 0; to the order of (2.7)
+    the prefactor cancels and eta = W_s^2 / (Q^2 - 1 + W_s), independent of Bi
+    (see :class:`vpswim.forcelaw.NewtonianLaw`, whose logarithm is frozen).
     """
     W = np.abs(np.asarray(W_s, dtype=float))
     Wn = W**n
@@ -259,8 +265,9 @@ def sweep(
         Its description for the ``force_law`` attribute (default: ``law.name``,
         else ``law.path``, else the class name).
     config
-        The configuration that asked for the sweep, recorded in the provenance
-        attributes (:func:`vpswim.io.provenance`).
+        The configuration that asked for the sweep, recorded as the ``config``
+        attribute (omitted if None); the other provenance attributes of
+        :func:`vpswim.io.provenance` are always set.
     progress
         Show a tqdm bar over the (n, B_s) pairs.
 
@@ -318,13 +325,16 @@ def _attributes(waveform: Waveform | None, name: str, params: dict, law: ForceLa
         force_law = str(getattr(law, "name", None) or getattr(law, "path", None)
                         or type(law).__name__)
     full = waveform_params(waveform) if waveform is not None else params
+    prov = provenance(config)
+    if config is None:  # leave the caller's own provenance "config" (if any) in charge
+        del prov["config"]
     return {
         "title": f"vpswim swimmer sweep ({name})",
         "Conventions": "CF-1.10",
         "waveform": name,
         "waveform_params": json.dumps(full, sort_keys=True),
         "force_law": force_law,
-        **provenance(config),
+        **prov,
     }
 
 

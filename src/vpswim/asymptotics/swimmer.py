@@ -176,7 +176,7 @@ def burrowing_efficiency(Q: float) -> float:
 def regime_hints(waveform: Waveform, n: float, B_s: float) -> dict[str, float | bool]:
     """Asymptotic estimates for one swimmer, for reports and the CLI.
 
-    Keys: ``Q``, ``W_s_newtonian`` (3.1), ``burrowing_criterion`` (3.18),
+    Keys: ``W_s_newtonian`` (3.1), ``burrowing_criterion`` (3.18),
     ``burrowing_threshold_a`` (a*), ``W_s_burrowing`` = 1 - E (3.17, NaN for
     B_s = 0) and ``W_s_low_amplitude`` (3.11, NaN where it has no root or the
     waveform is not monotone on a quarter period).
@@ -186,7 +186,6 @@ def regime_hints(waveform: Waveform, n: float, B_s: float) -> dict[str, float | 
     except ParameterError:
         low = math.nan
     return {
-        "Q": arclength(waveform),
         "W_s_newtonian": newtonian_speed(waveform),
         "burrowing_criterion": burrowing_criterion(waveform),
         "burrowing_threshold_a": burrowing_threshold(waveform),
