@@ -16,6 +16,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 from synthetic import synthetic_forces, synthetic_r_yield, synthetic_table
 
+from vpswim import ParameterError
 from vpswim.asymptotics import FX_PLASTIC, window_force_angle, window_forces
 from vpswim.figures import FIGURES, MissingInputError, save
 from vpswim.figures._data import angular_mean, find_sweeps, force_angle, nearest
@@ -119,6 +120,17 @@ def test_missing_input_is_named(data, k):
                    if not (name.startswith(prefix) if key.endswith("*") else name == key)}
         with pytest.raises(MissingInputError, match=repr(key).replace("*", r"\*")):
             module.make(partial)
+
+
+@pytest.mark.parametrize("k", range(2, 10))
+def test_unknown_option_is_named(data, k):
+    with pytest.raises(ParameterError, match="colour"):
+        FIGURES[k].make(data, {"colour": "red"})
+
+
+def test_options_override_defaults(data):
+    fig = FIGURES[3].make(data, {"a_max": 0.2})
+    assert fig.axes[0].get_xlim() == (0.0, 0.2)
 
 
 def test_sweeps_are_selected_by_attribute_not_key(data):

@@ -8,6 +8,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import xarray as xr
 
+from vpswim._checks import ParameterError
+
 
 class MissingInputError(KeyError):
     """A figure was given data without one of its ``INPUTS``."""
@@ -27,6 +29,16 @@ def require(data: Mapping[str, xr.Dataset], inputs: Sequence[str], figure: str) 
             f"{figure} needs data {', '.join(repr(k) for k in missing)}; "
             f"got {', '.join(repr(k) for k in sorted(data)) or 'nothing'}"
         )
+
+
+def figure_options(defaults: Mapping, config: Mapping | None, figure: str) -> dict:
+    """``defaults`` updated by ``config``; an unknown key raises :class:`ParameterError`."""
+    config = dict(config or {})
+    unknown = sorted(set(config) - set(defaults))
+    if unknown:
+        allowed = ", ".join(sorted(defaults)) or "none"
+        raise ParameterError(f"{figure} options {unknown} are unknown; allowed: {allowed}")
+    return {**defaults, **config}
 
 
 def with_prefix(data: Mapping[str, xr.Dataset], prefix: str) -> list[xr.Dataset]:

@@ -34,7 +34,7 @@ def bs_lines(ax: Axes, sweep: xr.Dataset, var: xr.DataArray, n: float,
         return False
     a = sweep["a"].values
     keep = (a >= a_range[0]) & (a <= a_range[1])
-    for B_s in sweep["B_s"].values:
+    for B_s in sweep["B_s"].values[sweep["B_s"].values > 0]:  # B_s = 0 is off the colour map
         y = var.isel(n=i).sel(B_s=B_s).values
         ax.plot(a[keep], y[keep], color=style.bs_color(B_s), **kwargs)
     return True

@@ -20,9 +20,18 @@ from matplotlib.figure import Figure, SubFigure
 
 from vpswim.asymptotics import BETA_WINDOW, alpha_n, newtonian_forces, powerlaw_axial_force
 from vpswim.figures import style
-from vpswim.figures._data import angular_mean, force_angle, nearest, require, table_slice
+from vpswim.figures._data import (
+    angular_mean,
+    figure_options,
+    force_angle,
+    nearest,
+    require,
+    table_slice,
+)
 
 INPUTS: tuple[str, ...] = ("table",)
+#: ``config`` keys (none).
+DEFAULTS: dict = {}
 
 #: Indices of the colour maps (a), (b).
 N_MAPS = (0.5, 1.0, 2.0)
@@ -33,8 +42,9 @@ FX_TANNER = 12.1
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
-    """Build figure 2 from ``data["table"]``; ``config`` is not used."""
+    """Build figure 2 from ``data["table"]``; it takes no ``config`` options."""
     require(data, INPUTS, "figure 2")
+    figure_options(DEFAULTS, config, "figure 2")
     table = data["table"]
     F = np.hypot(table["Fx"], table["Fz"])
     ratio = F / angular_mean(F)

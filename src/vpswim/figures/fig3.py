@@ -22,7 +22,7 @@ from vpswim.asymptotics.swimmer import (
     low_amplitude_plastic_speed,
 )
 from vpswim.figures import style
-from vpswim.figures._data import find_sweeps, require
+from vpswim.figures._data import figure_options, find_sweeps, require
 from vpswim.figures._panels import N_PANELS, bs_lines, label_panels
 from vpswim.waveforms import make_waveform
 
@@ -35,7 +35,7 @@ DEFAULTS: dict = {"a_max": 0.3, "a_burrow": 0.12, "a_stars": (1e-3, 2e-3, 5e-3, 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
     """Build figure 3 from the sinusoidal sweep; ``config`` may override :data:`DEFAULTS`."""
     require(data, INPUTS, "figure 3")
-    options = {**DEFAULTS, **(config or {})}
+    options = figure_options(DEFAULTS, config, "figure 3")
     sweep = find_sweeps(data, "sine", "figure 3")[0]
     with style.rc():
         fig = style.new_figure(4.4)

@@ -15,15 +15,18 @@ from matplotlib.figure import Figure
 
 from vpswim.asymptotics import FX_PLASTIC
 from vpswim.figures import style
-from vpswim.figures._data import find_sweeps, require
+from vpswim.figures._data import figure_options, find_sweeps, require
 from vpswim.figures._panels import N_PANELS, bs_lines, label_panels, n_panels
 
 INPUTS: tuple[str, ...] = ("sweep_sine",)
+#: ``config`` keys (none).
+DEFAULTS: dict = {}
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
-    """Build figure 4 from the sinusoidal sweep; ``config`` is not used."""
+    """Build figure 4 from the sinusoidal sweep; it takes no ``config`` options."""
     require(data, INPUTS, "figure 4")
+    figure_options(DEFAULTS, config, "figure 4")
     sweep = find_sweeps(data, "sine", "figure 4")[0]
     a = sweep["a"].values
     with style.rc():

@@ -14,17 +14,20 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from vpswim.figures import style
-from vpswim.figures._data import find_sweeps, require
+from vpswim.figures._data import figure_options, find_sweeps, require
 from vpswim.figures._panels import N_PANELS, bs_lines, label_panels, n_panels
 from vpswim.forcelaw import NewtonianLaw
 from vpswim.swimmer import sweep
 
 INPUTS: tuple[str, ...] = ("sweep_sine",)
+#: ``config`` keys (none).
+DEFAULTS: dict = {}
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
-    """Build figure 5 from the sinusoidal sweep; ``config`` is not used."""
+    """Build figure 5 from the sinusoidal sweep; it takes no ``config`` options."""
     require(data, INPUTS, "figure 5")
+    figure_options(DEFAULTS, config, "figure 5")
     sine = find_sweeps(data, "sine", "figure 5")[0]
     a = sine["a"].values
     with style.rc():

@@ -21,7 +21,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from vpswim.figures import style
-from vpswim.figures._data import require
+from vpswim.figures._data import figure_options, require
 from vpswim.sheath import YieldSurfaces, yield_surfaces
 from vpswim.swimmer import swim
 from vpswim.table import ForceTable
@@ -40,7 +40,7 @@ GAP = 0.03
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
     """Build figure 6 from ``data["table"]``; ``config`` may override :data:`DEFAULTS`."""
     require(data, INPUTS, "figure 6")
-    options = {**DEFAULTS, **(config or {})}
+    options = figure_options(DEFAULTS, config, "figure 6")
     law = ForceTable(data["table"])
     n = float(options["n"])
     solved = {}
@@ -48,10 +48,13 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
         for B_s in options["B_s"]:
             waveform = make_waveform("sine", a)
             W_s = swim(waveform, n, B_s, law).W_s
-            solved[a, B_s] = W_s, yield_surfaces(waveform, n, B_s, W_s, _clipped_r_yield(law),
-                                                 options["lambda_over_R"])
-    in_plane = np.concatenate([np.r_[s.plus[0], s.minus[0]] for _, s in solved.values()])
-    spread = [np.nanmax(s.out_of_plane[0]) for (_, B_s), (_, s) in solved.items()
+            solved[a, B_s] = W_s, (None if np.isnan(W_s) else yield_surfaces(
+                waveform, n, B_s, W_s, _clipped_r_yield(law), options["lambda_over_R"]))
+    found = [(B_s, s) for (_, B_s), (_, s) in solved.items() if s is not None]
+    if not found:
+        raise ValueError("figure 6: the force balance (2.19) has no root for any swimmer")
+    in_plane = np.concatenate([np.r_[s.plus[0], s.minus[0], s.body[0]] for _, s in found])
+    spread = [np.nanmax(np.r_[s.out_of_plane[0], 0.0]) for B_s, s in found
               if B_s >= options["B_s_out_of_plane"]]
     reach = float(max(spread, default=0.0))
     offset = float(np.nanmax(in_plane)) + reach + GAP
@@ -63,9 +66,11 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
                                                   enumerate(options["B_s"])):
             ax = axes[i, j]
             W_s, surfaces = solved[a, B_s]
-            _panel(ax, surfaces, offset if B_s >= options["B_s_out_of_plane"] else None)
-            ax.text(0.98, 0.03, rf"$W_s = {W_s:.3f}$", transform=ax.transAxes,
-                    ha="right", va="bottom", color=style.HIGHLIGHT_COLOR)
+            if surfaces is not None:
+                _panel(ax, surfaces, offset if B_s >= options["B_s_out_of_plane"] else None)
+            ax.text(0.98, 0.03, "no solution" if surfaces is None else rf"$W_s = {W_s:.3f}$",
+                    transform=ax.transAxes, ha="right", va="bottom",
+                    color=style.HIGHLIGHT_COLOR)
             style.panel_label(ax, string.ascii_lowercase[len(options["B_s"]) * i + j])
             if i == 0:
                 ax.set_title(rf"$B_s = {B_s:g}$")

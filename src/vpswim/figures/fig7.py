@@ -19,6 +19,7 @@ from vpswim.asymptotics.swimmer import low_amplitude_plastic_speed
 from vpswim.figures import style
 from vpswim.figures._data import (
     MissingInputError,
+    figure_options,
     nearest,
     require,
     waveform_params,
@@ -36,7 +37,7 @@ N_GAIT = 1.0
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
     """Build figure 7 from the sawtooth and square-wave sweeps (selected by attributes)."""
     require(data, INPUTS, "figure 7")
-    options = {**DEFAULTS, **(config or {})}
+    options = figure_options(DEFAULTS, config, "figure 7")
     gaits = _gaits(data)
     with style.rc():
         fig = style.new_figure(2.5)

@@ -16,9 +16,11 @@ from matplotlib.figure import Figure
 
 from vpswim.asymptotics import BETA_WINDOW, window_coordinate
 from vpswim.figures import style
-from vpswim.figures._data import force_angle, require, table_slice
+from vpswim.figures._data import figure_options, force_angle, require, table_slice
 
 INPUTS: tuple[str, ...] = ("table",)
+#: ``config`` keys (none).
+DEFAULTS: dict = {}
 
 #: The exponents j of Bi = 2^(j+n) (figures 8, 9e-f).
 J_LARGE = tuple(range(3, 11))
@@ -26,8 +28,9 @@ N_CURVES = (0.5, 1.0, 2.0)
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
-    """Build figure 8 from ``data["table"]``; ``config`` is not used."""
+    """Build figure 8 from ``data["table"]``; it takes no ``config`` options."""
     require(data, INPUTS, "figure 8")
+    figure_options(DEFAULTS, config, "figure 8")
     table = data["table"]
     with style.rc():
         fig = style.new_figure(2.6, width=0.62 * style.TEXT_WIDTH)

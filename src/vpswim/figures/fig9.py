@@ -26,10 +26,13 @@ from scipy.interpolate import RegularGridInterpolator
 
 from vpswim.asymptotics import A_FZ, BETA_WINDOW, FX_PLASTIC, alpha_n
 from vpswim.figures import style
-from vpswim.figures._data import force_angle, require, table_slice, with_prefix
+from vpswim.figures._data import figure_options, force_angle, require, table_slice, with_prefix
 from vpswim.figures.fig8 import J_LARGE, N_CURVES, window_curves
 
 INPUTS: tuple[str, ...] = ("table", "fields_*")
+#: ``config`` keys: the half-width of the field panels in cylinder radii (None: just
+#: containing the largest outer yield surface).
+DEFAULTS: dict = {"extent": None}
 
 #: Decades of gamma-dot shown below the largest value (smaller rates are drawn white).
 GAMMADOT_DECADES = 3.0
@@ -38,14 +41,11 @@ W_LEVELS = np.linspace(0.1, 0.9, 9)
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
-    """Build figure 9 from ``data["table"]`` and the ``fields_*`` datasets.
-
-    ``config["extent"]`` (optional) is the half-width of the field panels in cylinder
-    radii; by default it just contains the largest outer yield surface.
-    """
+    """Build figure 9 from ``data["table"]`` and the ``fields_*`` data (see :data:`DEFAULTS`)."""
     require(data, INPUTS, "figure 9")
+    extent = figure_options(DEFAULTS, config, "figure 9")["extent"]
     fields = sorted(with_prefix(data, "fields_"), key=lambda f: -float(f.attrs["delta"]))
-    extent = float((config or {}).get("extent", _extent(fields)))
+    extent = _extent(fields) if extent is None else float(extent)
     with style.rc():
         fig = style.new_figure(4.3)
         top, bottom = fig.subfigures(2, 1, height_ratios=[1.0, 1.45])
@@ -88,9 +88,9 @@ def _field_panel(ax: Axes, field: xr.Dataset, norm: LogNorm, extent: float):
     ax.contour(X, -Y, field["w"].transpose("r", "theta").values, levels=W_LEVELS,
                colors="#2e8b3a", linewidths=0.5)
     if "r_yield" in field:
-        ry = field["r_yield"].values
+        theta_y, ry = _yield_radius(field)
         for sign in (1.0, -1.0):
-            ax.plot(ry * np.cos(theta), sign * ry * np.sin(theta), color="0.45", lw=0.8)
+            ax.plot(ry * np.cos(theta_y), sign * ry * np.sin(theta_y), color="0.45", lw=0.8)
     ax.add_patch(Circle((0, 0), 1.0, fc="0.85", ec="k", lw=0.6, zorder=3))
     delta = float(field.attrs["delta"])
     ax.annotate("", xy=(0.75 * np.sin(delta), 0.75 * np.cos(delta)), xytext=(0, 0),
@@ -102,7 +102,7 @@ def _field_panel(ax: Axes, field: xr.Dataset, norm: LogNorm, extent: float):
 
 
 def _cartesian_velocity(field: xr.Dataset, extent: float, size: int = 60):
-    """(u, v) resolved on x, y in the upper half-plane; masked in the cylinder, 0 beyond r."""
+    """(u, v) resolved on x, y in the upper half-plane; masked in the cylinder and the far plug."""
     r, theta = field["r"].values, field["theta"].values
     xs = np.linspace(-extent, extent, size)
     ys = np.linspace(0.0, extent, size // 2)
@@ -113,8 +113,18 @@ def _cartesian_velocity(field: xr.Dataset, extent: float, size: int = 60):
               for k in ("u", "v"))
     ux = np.where(Rc > r[-1], 0.0, ur * np.cos(Tc) - ut * np.sin(Tc))
     uy = np.where(Rc > r[-1], 0.0, ur * np.sin(Tc) + ut * np.cos(Tc))
-    inside = Rc < 1.0
-    return xs, ys, np.ma.array(ux, mask=inside), np.ma.array(uy, mask=inside)
+    hidden = Rc < 1.0
+    if "r_yield" in field:  # the far plug is at rest: no streamlines there
+        hidden |= Rc > np.interp(Tc, *_yield_radius(field))
+    return xs, ys, np.ma.array(ux, mask=hidden), np.ma.array(uy, mask=hidden)
+
+
+def _yield_radius(field: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
+    """(theta, r_y): the outer yield radius on its own azimuths (uniform on [0, pi] if uncoded)."""
+    r_y = field["r_yield"]
+    (dim,) = r_y.dims
+    theta = r_y[dim].values if dim in r_y.coords else np.linspace(0.0, np.pi, r_y.size)
+    return np.asarray(theta, float), np.asarray(r_y.values, float)
 
 
 def _extent(fields: Sequence[xr.Dataset]) -> float:
@@ -170,7 +180,7 @@ def plastic_fx(table: xr.Dataset, n: float = 1.0) -> tuple[np.ndarray, np.ndarra
 
     Uses the two largest Bi = 2^(j+n) of :data:`J_LARGE` in the table and a correction
     proportional to the viscoplastic boundary-layer thickness Bi^(-1/(n+1)) (A9), at the
-    angles outside the reorientation window of the larger Bi,
+    angles outside the reorientation window of both,
     delta > (beta/alpha_n) Bi^(-2/(n+1)) (3.18), where (3.6) holds.
     Returns empty arrays when fewer than two such Bi are tabulated.
     """
@@ -182,5 +192,5 @@ def plastic_fx(table: xr.Dataset, n: float = 1.0) -> tuple[np.ndarray, np.ndarra
     f_hi, f_lo = (np.abs(c["Fx"].values) / float(c["Bi"]) for c in (hi, lo))
     f_x = (f_hi * w_lo - f_lo * w_hi) / (w_lo - w_hi)
     delta = hi["delta"].values
-    outside = delta > BETA_WINDOW / alpha_n(n) * float(hi["Bi"]) ** (-2.0 / (n + 1.0))
+    outside = delta > BETA_WINDOW / alpha_n(n) * float(lo["Bi"]) ** (-2.0 / (n + 1.0))
     return delta[outside], f_x[outside]

@@ -22,7 +22,8 @@ TEXT_WIDTH = 13.5 / 2.54
 
 #: Colour map and norm for the swimmer Bingham number B_s (blue = 1e-3 to red = 1e3), with a
 #: dark middle so that every B_s stays visible on white.
-BS_CMAP: Colormap = LinearSegmentedColormap.from_list("B_s", ["#3b4cc0", "#8e5ba8", "#b40426"])
+BS_CMAP: Colormap = LinearSegmentedColormap.from_list(
+    "B_s", ["#1b2a80", "#3b7dd8", "#8e5ba8", "#e0603a", "#8b0a1a"])
 BS_NORM = LogNorm(vmin=1e-3, vmax=1e3)
 
 #: Colours for the power-law index n, in every figure (figure 8: n = 1/2 blue, 1 black, 2 red).
