@@ -34,6 +34,7 @@ from vpswim.table import (
     ForceTable,
     TableError,
     assemble_table,
+    fields_record,
     point_record,
     validate_table,
 )
@@ -385,3 +386,16 @@ def test_r_yield_interpolates_the_yield_radius():
         assert err < 2e-2
     with pytest.raises(ParameterError, match="range"):
         LAW.r_yield(0.3, 1.0, 1e6)
+
+
+def test_fields_record_round_trip(tmp_path):
+    sol = synthetic_solution(1.0, 1024.0, 0.05)
+    ds = read_netcdf(write_netcdf_atomic(fields_record(sol), tmp_path / "f.nc"))
+    assert dict(ds.sizes) == {"r": sol.r.size, "theta": sol.theta.size}
+    for name in ("u", "v", "w", "gammadot", "tau"):
+        assert ds[name].dims == ("r", "theta")
+        np.testing.assert_array_equal(ds[name].values, getattr(sol, name))
+        assert ds[name].attrs["units"] == "1" and ds[name].attrs["long_name"]
+    np.testing.assert_array_equal(ds["r_yield"].values, sol.r_yield)
+    assert ds.attrs["delta"] == 0.05 and ds.attrs["Fx"] == sol.Fx and ds.attrs["converged"] == 1
+    assert ds.attrs["method"] == "synthetic" and "git_hash" in ds.attrs

@@ -110,6 +110,42 @@ def point_record(sol: CylinderSolution) -> xr.Dataset:
     )
 
 
+#: Field-file schema (figure 9): name -> (dims, long_name, units).
+FIELDS_SCHEMA: dict[str, tuple[tuple[str, ...], str, str]] = {
+    "r": (("r",), "radius / cylinder radius", "1"),
+    "theta": (("theta",), "azimuth from the +x direction", "rad"),
+    "u": (("r", "theta"), "radial velocity", "1"),
+    "v": (("r", "theta"), "azimuthal velocity", "1"),
+    "w": (("r", "theta"), "axial velocity", "1"),
+    "gammadot": (("r", "theta"), "strain-rate invariant (2.2b)", "1"),
+    "tau": (("r", "theta"), "stress invariant", "1"),
+    "r_yield": (("theta",), "outer yield radius r_y(theta) / cylinder radius", "1"),
+}
+
+
+def fields_record(sol: CylinderSolution) -> xr.Dataset:
+    """The full fields of one solve (figure 9; docs/architecture.md "Field files").
+
+    Variables u, v, w, gammadot, tau on (r, theta) and r_yield on theta, as in
+    :class:`~vpswim.cylinder.solution.CylinderSolution`; attributes n, Bi, delta, Fx,
+    Fz, D, energy_gap, converged (0/1), method, reason and provenance.
+    """
+    data = {k: (dims, np.asarray(getattr(sol, k), float))
+            for k, (dims, _, _) in FIELDS_SCHEMA.items() if k not in ("r", "theta")}
+    ds = xr.Dataset(data, coords={"r": np.asarray(sol.r, float),
+                                  "theta": np.asarray(sol.theta, float)})
+    for name, (_, long_name, units) in FIELDS_SCHEMA.items():
+        ds[name].attrs.update(long_name=long_name, units=units)
+    ds.attrs.update(
+        title="vpswim cylinder flow fields (Hewitt & Balmforth 2022, App. A)",
+        Conventions="CF-1.10", **provenance(None),
+        **{k: float(getattr(sol, k)) for k in ("n", "Bi", "delta", "Fx", "Fz", "D",
+                                               "energy_gap")},
+        converged=int(bool(sol.converged)), method=sol.method, reason=sol.reason,
+    )
+    return ds
+
+
 def assemble_table(
     records: Iterable[xr.Dataset],
     *,
