@@ -177,10 +177,11 @@ def swim(waveform: Waveform, n: float, B_s: float, law: ForceLaw) -> SwimResult:
     def f(W: float) -> float:
         return balance(W)[0]
 
-    lo, hi = _bracket(f, Q)
-    if lo is None:
-        return SwimResult(np.nan, np.nan, np.nan, Q, False, n, B_s, waveform.amplitude, 0, np.nan)
-    W, info = brentq(f, lo, hi, xtol=W_TOL, rtol=1e-13, full_output=True, disp=False)
+    lo, hi, ok = _bracket(lambda W, _: np.array([f(float(W[0]))]), np.array([Q]))
+    if not ok[0]:
+        return SwimResult(np.nan, np.nan, np.nan, Q, False, n, B_s, waveform.amplitude,
+                          balance.cache_info().misses, np.nan)
+    W, info = brentq(f, lo[0], hi[0], xtol=W_TOL, rtol=1e-13, full_output=True, disp=False)
     W = float(W)
     residual, P = balance(W)
     eta = float(efficiency(W, Q, P, n, B_s, law))
@@ -188,51 +189,44 @@ def swim(waveform: Waveform, n: float, B_s: float, law: ForceLaw) -> SwimResult:
                       balance.cache_info().misses, residual)
 
 
-def _bracket(f, Q: float) -> tuple[float | None, float]:
-    """A bracket [lo, hi] with f(lo) >= 0 >= f(hi) for the decreasing thrust (2.19).
+def _bracket(f, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Brackets [lo, hi] with f(lo) >= 0 >= f(hi) for the decreasing thrust (2.19).
 
+    ``f(W, rows)`` is the thrust of the swimmers ``rows`` (indices into ``Q``).
     At W_s = 1 every segment moves axially at speed Q, so the thrust is the axial
-    drag Q^n Fz(0) < 0; far below 1 - Q the body is pushed backwards through
-    the fluid and the thrust is positive. The first trial, W_s = 1 - Q (every
-    point of the body moving backwards in the laboratory frame), already
-    brackets the root for the laws of §2.1.
+    drag Q^n Fz(0) < 0; far below 1 - Q the body is pushed backwards through the
+    fluid and the thrust is positive. The first trial, W_s = 1 - Q (every point
+    of the body moving backwards in the laboratory frame), already brackets the
+    root for the laws of §2.1; then 1 - W_s is doubled. Returns lo, hi and a
+    mask of the swimmers that were bracketed.
     """
-    hi = 1.0
-    if f(hi) > 0:
-        return None, hi
+    rows = np.arange(Q.size)
+    hi = np.ones_like(Q)
+    lo = np.full_like(Q, np.nan)
+    todo = f(hi, rows) <= 0
     for k in range(MAX_EXPANSIONS + 1):
-        lo = 1.0 - 2.0**k * Q
-        if f(lo) >= 0:
-            return lo, hi
-        hi = lo
-    return None, hi
+        if not todo.any():
+            break
+        idx = rows[todo]
+        trial = 1.0 - 2.0**k * Q[idx]
+        positive = f(trial, idx) >= 0
+        lo[idx[positive]] = trial[positive]
+        hi[idx[~positive]] = trial[~positive]
+        todo[idx[positive]] = False
+    return lo, hi, ~np.isnan(lo)
 
 
 def _solve_many(Phi: np.ndarray, Q: np.ndarray, n: float, B_s: float, law: ForceLaw):
     """W_s for many waveforms at once (rows of ``Phi``): Chandrupatla on a bracket."""
-    rows = np.arange(Q.size)
 
     def f(W: np.ndarray, i: np.ndarray) -> np.ndarray:
         return thrust(W, Phi[i], Q[i], n, B_s, law)
 
-    hi = np.ones_like(Q)
-    lo = np.full_like(Q, np.nan)
-    ok = f(hi, rows) <= 0
-    todo = ok.copy()
-    for k in range(MAX_EXPANSIONS + 1):
-        if not todo.any():
-            break
-        trial = 1.0 - 2.0**k * Q[todo]
-        positive = f(trial, rows[todo]) >= 0
-        idx = rows[todo]
-        lo[idx[positive]] = trial[positive]
-        hi[idx[~positive]] = trial[~positive]
-        todo[idx[positive]] = False
-    ok &= ~np.isnan(lo)
+    lo, hi, ok = _bracket(f, Q)
     W = np.full_like(Q, np.nan)
     converged = np.zeros(Q.size, dtype=bool)
     if ok.any():
-        res = find_root(f, (lo[ok], hi[ok]), args=(rows[ok],),
+        res = find_root(f, (lo[ok], hi[ok]), args=(np.flatnonzero(ok),),
                         tolerances={"xatol": W_TOL, "xrtol": 1e-13})
         W[ok] = res.x
         converged[ok] = res.success
