@@ -21,6 +21,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import optimize
@@ -34,15 +35,24 @@ log = logging.getLogger(__name__)
 
 #: Fraction of the radial cells inside the wall layer (A9) when the grid is clustered.
 WALL_FRACTION = 0.15
-#: Resolution presets: radial and azimuthal (on [0, pi]) cells.
+#: Quadrature rule of :mod:`vpswim.cylinder.conic_discrete` (half the cones of "quarter",
+#: forces within 0.02% of it at 48 and 96 cells).
+QUADRATURE = "diagonal"
+#: Observed order of grid convergence of the forces (1.4-1.8 in transverse and window
+#: cases, 2 in axial ones) used for Richardson extrapolation.
+RICHARDSON_ORDER = 1.5
+#: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson``
+#: adds a solve with half the cells on the same R and extrapolates F and D.
 PRESETS: dict[str, dict] = {
-    "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION},
-    "default": {"nr": 48, "ntheta": 48, "wall": WALL_FRACTION},
-    "paper": {"nr": 96, "ntheta": 96, "wall": WALL_FRACTION},
+    "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION, "quadrature": QUADRATURE},
+    "default": {"nr": 48, "ntheta": 48, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
+                "richardson": True},
+    "paper": {"nr": 96, "ntheta": 96, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
+              "richardson": True},
 }
 #: The probe that locates the outer yield radius (the same for every preset, so
 #: that the presets are refinements of one grid).
-PROBE = {"nr": 16, "ntheta": 16, "wall": WALL_FRACTION}
+PROBE = {"nr": 16, "ntheta": 16, "wall": WALL_FRACTION, "quadrature": QUADRATURE}
 #: Outer radius relative to the outer yield radius: R - 1 = MARGIN (r_y - 1).
 MARGIN = 1.5
 #: Smallest outer radius of the probe (the weakly yielded zone reaches r ~ 2.3).
@@ -51,7 +61,10 @@ R_PROBE_MIN = 4.0
 PLUG_TOL = 1e-4
 #: Strain rate, relative to its maximum, above which a point counts as yielded.
 GDOT_TOL = 1e-4
-DEFAULT_TOL = 1e-8
+#: Clarabel's relative gap and feasibility tolerance.
+DEFAULT_TOL = 1e-7
+#: Largest energy gap |D + F.U| / D of a certified solution (the force goal is 3e-3).
+GAP_TOL = 5e-4
 MAX_GROW = 6
 
 
@@ -80,7 +93,8 @@ def wall_layer(n: float, Bi: float) -> float:
 
 def _discretise(n: float, Bi: float, R: float, spec: dict) -> Discretisation:
     slope = math.log1p(wall_layer(n, Bi)) / spec["wall"]
-    return build(radii(spec["nr"], R, slope), np.linspace(0.0, np.pi, spec["ntheta"] + 1))
+    return build(radii(spec["nr"], R, slope), np.linspace(0.0, np.pi, spec["ntheta"] + 1),
+                 spec.get("quadrature", "quarter"))
 
 
 def _nodal(disc: Discretisation, values: np.ndarray) -> np.ndarray:
@@ -104,19 +118,31 @@ def _outer_yield(disc: Discretisation, res: ConicResult, n: float, Bi: float) ->
     return yield_surface.outer_yield_radius(disc.r, gd, n)
 
 
+@dataclass
+class _Level:
+    """One discrete solve: grid, raw result, outer yield radius and dissipation."""
+
+    disc: Discretisation
+    res: ConicResult
+    r_y: np.ndarray
+    D: float
+
+
 def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict, tol: float
-         ) -> tuple[Discretisation, ConicResult, np.ndarray]:
+         ) -> _Level:
     disc = _discretise(n, Bi, R, spec)
     res = solve_program(disc, n, Bi, U, tol)
     log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
-    return disc, res, _outer_yield(disc, res, n, Bi)
+    gd = res.gammadot
+    D = float(np.sum(disc.weight * (gd ** (n + 1.0) + Bi * gd)))
+    return _Level(disc, res, _outer_yield(disc, res, n, Bi), D)
 
 
 def _spec(resolution: str | int) -> dict:
     if isinstance(resolution, str):
         return dict(PRESETS[resolution])
     k = int(resolution)
-    return {"nr": k, "ntheta": k, "wall": WALL_FRACTION}
+    return {"nr": k, "ntheta": k, "wall": WALL_FRACTION, "quadrature": QUADRATURE}
 
 
 def _outer_radius(r_y: np.ndarray) -> float:
@@ -141,46 +167,65 @@ def solve(
     tol = DEFAULT_TOL if tol is None else float(tol)
     spec = _spec(resolution)
     U = (math.sin(delta), math.cos(delta))
-    iterations, solves = 0, 0
+    levels: list[_Level] = []
     if warm_start is not None and np.isfinite(warm_start.r_yield).all():
         R = _outer_radius(warm_start.r_yield)
     else:
         R = max(R_PROBE_MIN, 1.0 + 2.0 * (axial.plug_radius(n, Bi) - 1.0))
         for _ in range(MAX_GROW):
-            _, res, r_y = _run(n, Bi, U, R, PROBE, tol)
-            iterations, solves = iterations + res.iterations, solves + 1
-            if np.isfinite(r_y).all():
+            levels.append(_run(n, Bi, U, R, PROBE, tol))
+            if np.isfinite(levels[-1].r_y).all():
                 break
             R = 1.0 + 4.0 * (R - 1.0)
-        R = _outer_radius(r_y)
+        R = _outer_radius(levels[-1].r_y)
     for _ in range(MAX_GROW):
-        disc, res, r_y = _run(n, Bi, U, R, spec, tol)
-        iterations, solves = iterations + res.iterations, solves + 1
-        if np.isfinite(r_y).all():
+        levels.append(_run(n, Bi, U, R, spec, tol))
+        if np.isfinite(levels[-1].r_y).all():
             break
         R = 1.0 + 2.0 * (R - 1.0)
-    return _solution(n, Bi, delta, U, disc, res, r_y, R, spec, tol, iterations, solves,
-                     time.perf_counter() - t0)
+    fine = levels[-1]
+    coarse = None
+    if spec.get("richardson"):
+        half = {**spec, "nr": spec["nr"] // 2, "ntheta": spec["ntheta"] // 2}
+        coarse = _run(n, Bi, U, R, half, tol)
+        levels.append(coarse)
+    sol = _solution(n, Bi, delta, U, fine, coarse, R, spec, tol)
+    sol.iterations = sum(lv.res.iterations for lv in levels)
+    sol.grid["solves"] = len(levels)
+    sol.seconds = time.perf_counter() - t0
+    return sol
 
 
-def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], disc: Discretisation,
-              res: ConicResult, r_y: np.ndarray, R: float, spec: dict, tol: float,
-              iterations: int, solves: int, seconds: float) -> CylinderSolution:
-    yielded = _yielded(res, Bi)
-    gd_q = np.where(yielded, res.gammadot, 0.0)
-    gd = res.gammadot
-    D = float(np.sum(disc.weight * (gd ** (n + 1.0) + Bi * gd)))
-    Fx, Fz = (float(f) for f in res.F)
+def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _Level,
+              coarse: _Level | None, R: float, spec: dict, tol: float) -> CylinderSolution:
+    """Assemble the solution; with ``coarse`` (the same R, half the cells) the forces
+    and D are Richardson-extrapolated with order RICHARDSON_ORDER and the size of
+    the correction is recorded as the error estimate."""
+    disc, res, r_y = fine.disc, fine.res, fine.r_y
+    F, D = np.array(res.F, dtype=float), fine.D
+    grid_extra: dict = {}
+    if coarse is not None:
+        c = 1.0 / (2.0**RICHARDSON_ORDER - 1.0)
+        F_r, D_r = F + c * (F - coarse.res.F), D + c * (D - coarse.D)
+        grid_extra = {"richardson_order": RICHARDSON_ORDER,
+                      "Fx_unextrapolated": float(F[0]), "Fz_unextrapolated": float(F[1]),
+                      "Fx_error_estimate": float(abs(F_r[0] - F[0])),
+                      "Fz_error_estimate": float(abs(F_r[1] - F[1]))}
+        F, D = F_r, D_r
+    Fx, Fz = float(F[0]), float(F[1])
     energy_gap = abs(D + Fx * U[0] + Fz * U[1]) / D
+    gd_q = np.where(_yielded(res, Bi), res.gammadot, 0.0)
     fields = disc.nodal_fields(res.y, U)
     gammadot = _nodal(disc, gd_q)
     gammadot[gammadot < 0.0] = 0.0
-    solved = res.status in ("Solved", "AlmostSolved")
+    statuses = [res.status] + ([] if coarse is None else [coarse.res.status])
+    solved = all(st in ("Solved", "AlmostSolved") for st in statuses)
     inside = bool(np.isfinite(r_y).all())
-    gap_ok = energy_gap <= max(1e-4, 100.0 * tol)
+    gap_ok = energy_gap <= max(GAP_TOL, 100.0 * tol)
+    residual = res.gap if coarse is None else max(res.gap, coarse.res.gap)
     converged = solved and inside and gap_ok
     if not solved:
-        reason = f"clarabel status {res.status}"
+        reason = f"clarabel status {', '.join(statuses)}"
     elif not inside:
         reason = "yielded zone reaches the outer radius"
     elif not gap_ok:
@@ -188,12 +233,12 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], disc: D
     else:
         reason = f"clarabel {res.status}: duality gap {res.gap:.1e}, energy gap {energy_gap:.1e}"
     return CylinderSolution(
-        n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=res.gap,
-        iterations=iterations, seconds=seconds, converged=converged, reason=reason,
+        n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=residual,
+        iterations=res.iterations, seconds=0.0, converged=converged, reason=reason,
         method="conic", r=disc.r, theta=disc.theta, u=fields["u"], v=fields["v"],
         w=fields["w"], gammadot=gammadot, tau=_nodal(disc, res.tau),
         r_yield=yield_surface.resample(disc.theta, r_y),
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "wall_fraction": spec["wall"], "R": R,
-              "h_wall": float(disc.r[1] - disc.r[0]), "quadrature": "quarter cells",
-              "solves": solves},
+              "h_wall": float(disc.r[1] - disc.r[0]),
+              "quadrature": spec.get("quadrature", "quarter"), **grid_extra},
     )

@@ -11,7 +11,9 @@ strain rates (A5) sit where their compact differences are centred:
 
 Each cell is split into four quarters, one per corner; a quarter's strain-rate
 vector takes g_rr from its cell, g_rtheta from its corner and the w-gradients from
-the two cell edges meeting at that corner. A quarter is one quadrature point of
+the two cell edges meeting at that corner. A quarter (or, with the "diagonal"
+rule, the two quarters on one diagonal, each standing for half the cell) is one
+quadrature point of
 J = int [gdot^(n+1)/(n+1) + Bi gdot] dA with gdot^2 = g_rr^2 + g_rtheta^2 +
 g_rz^2 + g_thetaz^2, its weight being the quarter's area (doubled for the mirror
 half theta in [-pi, 0]). The boundary data (A.1) enter linearly in the wall
@@ -27,6 +29,13 @@ import scipy.sparse as sp
 
 #: Number of strain-rate components per quadrature point.
 N_STRAIN = 4
+#: Corners (a, b) of cell (i, j) carrying a quadrature point, i.e. node (i + a, j + b):
+#: all four quarters, or the two quarters on one diagonal (half the cones; every
+#: node and edge is still sampled, so no null modes).
+CORNERS: dict[str, tuple[tuple[int, int], ...]] = {
+    "quarter": ((0, 0), (0, 1), (1, 0), (1, 1)),
+    "diagonal": ((0, 0), (1, 1)),
+}
 
 
 @dataclass
@@ -110,8 +119,11 @@ def _diff(n_out: int, lo: np.ndarray, hi: np.ndarray, scale: np.ndarray, n_in: i
     )
 
 
-def build(r: np.ndarray, theta: np.ndarray) -> Discretisation:
-    """Assemble the strain-rate operators on the grid ``r`` x ``theta`` (see module doc)."""
+def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter") -> Discretisation:
+    """Assemble the strain-rate operators on the grid ``r`` x ``theta`` (see module doc).
+
+    ``quadrature`` is a key of :data:`CORNERS`.
+    """
     N, M = len(r) - 1, len(theta) - 1
     nn = (N + 1) * (M + 1)
     h = np.diff(r)
@@ -165,9 +177,11 @@ def build(r: np.ndarray, theta: np.ndarray) -> Discretisation:
     w_t = _diff(ii.size, off_w + idx[ii, jj].ravel(), off_w + idx[ii, jj + 1].ravel(),
                 (1.0 / (r[ii] * dth[jj])).ravel(), na)
 
-    # Quarter cells: cell (i, j), corner (a, b).
-    ci, cj, a, b = (g.ravel() for g in np.meshgrid(np.arange(N), np.arange(M), [0, 1], [0, 1],
-                                                   indexing="ij"))
+    # Quadrature points: cell (i, j), corner (a, b).
+    corners = np.array(CORNERS[quadrature])
+    ci, cj, k = (g.ravel() for g in np.meshgrid(np.arange(N), np.arange(M),
+                                                np.arange(len(corners)), indexing="ij"))
+    a, b = corners[k, 0], corners[k, 1]
     cell = ci * M + cj
     ni, nj = ci + a, cj + b
     comps = [g_rr[cell], g_rt[idx[ni, nj]], w_r[ev(ci, nj)], w_t[eu(ni, cj)]]
@@ -178,7 +192,7 @@ def build(r: np.ndarray, theta: np.ndarray) -> Discretisation:
     rmid = 0.5 * (r[:-1] + r[1:])
     r_lo = np.where(a == 0, r[ci], rmid[ci])
     r_hi = np.where(a == 0, rmid[ci], r[ci + 1])
-    weight = 2.0 * 0.5 * dth[cj] * 0.5 * (r_hi**2 - r_lo**2)
+    weight = 2.0 * (2.0 / len(corners)) * dth[cj] * 0.5 * (r_hi**2 - r_lo**2)
 
     # Split the augmented columns into unknowns and boundary data.
     lift = sp.vstack([sp.hstack([Spsi, sp.csr_matrix((nn, Sw.shape[1]))]),
