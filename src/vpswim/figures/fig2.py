@@ -47,13 +47,13 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
     figure_options(DEFAULTS, config, "figure 2")
     table = data["table"]
     F = np.hypot(table["Fx"], table["Fz"])
-    ratio = F / angular_mean(F)
+    mean_F = angular_mean(F)
     with style.rc():
         fig = style.new_figure(6.4)
         top, bottom = fig.subfigures(2, 1, height_ratios=[2.0, 1.15])
-        _maps(top, table, force_angle(table["Fx"], table["Fz"]), ratio)
+        _maps(top, table, force_angle(table["Fx"], table["Fz"]), F / mean_F)
         ax_c, ax_d = bottom.subplots(1, 2)
-        _mean_force(ax_c, table, angular_mean(F))
+        _mean_force(ax_c, table, mean_F)
         _scaled_components(ax_d, table)
     return fig
 
@@ -79,8 +79,7 @@ def _maps(sub: SubFigure, table: xr.Dataset, delta_f: xr.DataArray, ratio: xr.Da
                         va="center", transform=ax.transAxes)
             else:
                 values = field.isel(n=i).transpose("Bi", "delta").values[:, keep]
-                ax.pcolormesh(x_edges, y_edges, values, cmap=cmap, norm=norm,
-                                     rasterized=True)
+                ax.pcolormesh(x_edges, y_edges, values, cmap=cmap, norm=norm, rasterized=True)
                 _window_line(ax, n, table["Bi"].values)
             ax.set_xscale("log")
             ax.set_yscale("log")
@@ -96,8 +95,8 @@ def _maps(sub: SubFigure, table: xr.Dataset, delta_f: xr.DataArray, ratio: xr.Da
         bar = sub.colorbar(ScalarMappable(norm, cmap), ax=axes[row, :], label=label,
                            fraction=0.04, pad=0.02)
         if row == 0:
-            bar.set_ticks([0, np.pi / 8, np.pi / 4, 3 * np.pi / 8, np.pi / 2],
-                          labels=["0", r"$\pi/8$", r"$\pi/4$", r"$3\pi/8$", r"$\pi/2$"])
+            ticks, labels = style.angle_ticks(4)
+            bar.set_ticks(ticks, labels=labels)
 
 
 def _window_line(ax: Axes, n: float, Bi: np.ndarray) -> None:
@@ -154,7 +153,7 @@ def _scaled_components(ax: Axes, table: xr.Dataset) -> None:
     ax.plot([], [], "k-", label=r"$|F_x|/\sin\delta$")
     ax.plot([], [], "k--", label=r"$|F_z|/\cos\delta$")
     ax.set_xlim(0.0, np.pi / 2)
-    ax.set_xticks([0, np.pi / 4, np.pi / 2], labels=["0", r"$\pi/4$", r"$\pi/2$"])
+    ax.set_xticks(*style.angle_ticks(2))
     ax.set_xlabel(r"$\delta$")
     ax.set_ylabel(r"$|F_x|/\sin\delta,\ |F_z|/\cos\delta$")
     ax.legend(ncols=2, loc="center", handlelength=1.5, columnspacing=0.8, frameon=True,

@@ -17,14 +17,7 @@ from matplotlib.figure import Figure
 
 from vpswim.asymptotics.swimmer import low_amplitude_plastic_speed
 from vpswim.figures import style
-from vpswim.figures._data import (
-    MissingInputError,
-    figure_options,
-    nearest,
-    require,
-    waveform_params,
-    with_prefix,
-)
+from vpswim.figures._data import figure_options, find_sweeps, nearest, require, waveform_params
 from vpswim.waveforms import make_waveform
 
 INPUTS: tuple[str, ...] = ("sweep_sawtooth", "sweep_square_*")
@@ -50,13 +43,10 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
 
 def _gaits(data: Mapping[str, xr.Dataset]) -> list[tuple[xr.Dataset, str, tuple]]:
     """(sweep, legend label, colour): the sawtooth, then square waves by sharpness."""
-    sweeps = with_prefix(data, "sweep_")
-    saw = [ds for ds in sweeps if ds.attrs.get("waveform") == "sawtooth"]
-    square = sorted((ds for ds in sweeps if ds.attrs.get("waveform") == "square"),
+    saw = find_sweeps(data, "sawtooth", "figure 7")[0]
+    square = sorted(find_sweeps(data, "square", "figure 7"),
                     key=lambda ds: waveform_params(ds)["sharpness"])
-    if not saw or not square:
-        raise MissingInputError("figure 7 needs sweeps with waveform sawtooth and square")
-    out = [(saw[0], "sawtooth", style.THEORY_COLOR)]
+    out = [(saw, "sawtooth", style.THEORY_COLOR)]
     for ds, color in zip(square, style.sequence_colors(len(square)), strict=True):
         out.append((ds, rf"$\varsigma = {waveform_params(ds)['sharpness']:g}$", color))
     return out

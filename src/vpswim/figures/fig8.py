@@ -44,8 +44,7 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
         ax.axvline(BETA_WINDOW, color="k", ls=":", lw=1.0)
         ax.set_xscale("log")
         ax.set_ylim(0.0, np.pi / 2)
-        ax.set_yticks([0, np.pi / 8, np.pi / 4, 3 * np.pi / 8, np.pi / 2],
-                      labels=["0", r"$\pi/8$", r"$\pi/4$", r"$3\pi/8$", r"$\pi/2$"])
+        ax.set_yticks(*style.angle_ticks(4))
         ax.set_xlabel(r"$s = \alpha_n Bi^{2/(n+1)}\delta$")
         ax.set_ylabel(r"$\delta_f$")
         ax.legend(loc="lower right")

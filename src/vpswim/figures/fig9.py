@@ -168,7 +168,7 @@ def _angles(ax: Axes, table: xr.Dataset, fields: Sequence[xr.Dataset]) -> None:
         ax.plot(np.sqrt(2.0 * d / np.pi), force_angle(field.attrs["Fx"], field.attrs["Fz"]),
                 "o", color=style.HIGHLIGHT_COLOR, ms=4, zorder=5)
     ax.set_ylim(0.0, np.pi / 2)
-    ax.set_yticks([0, np.pi / 4, np.pi / 2], labels=["0", r"$\pi/4$", r"$\pi/2$"])
+    ax.set_yticks(*style.angle_ticks(2))
     ax.set_xlabel(r"$\sqrt{2\delta/\pi}$")
     ax.set_ylabel(r"$\delta_f$")
     ax.legend(loc="lower right", handlelength=2.2)

@@ -106,6 +106,16 @@ def shade(color: str, fraction: float) -> tuple[float, float, float]:
     return tuple(1.0 - (0.35 + 0.65 * fraction) * (1.0 - rgb))
 
 
+def angle_ticks(parts: int = 4) -> tuple[np.ndarray, list[str]]:
+    """Ticks k pi/(2 parts), k = 0..parts, over [0, pi/2] with labels such as 3pi/8."""
+    labels = ["0"]
+    for k in range(1, parts + 1):
+        g = np.gcd(k, 2 * parts)
+        num, den = k // g, 2 * parts // g
+        labels.append(rf"${'' if num == 1 else num}\pi/{den}$")
+    return np.linspace(0.0, np.pi / 2, parts + 1), labels
+
+
 def panel_label(ax: Axes, label: str) -> None:
     """Write ``(a)``-style ``label`` in the top-left corner of ``ax``."""
     ax.text(0.03, 0.97, f"({label})", transform=ax.transAxes, ha="left", va="top",
