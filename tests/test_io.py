@@ -32,6 +32,9 @@ def test_round_trip_keeps_values_and_attributes(tmp_path):
     back = read_netcdf(path)
     xr.testing.assert_identical(back, ds)
     assert os.listdir(tmp_path / "sub") == ["a.nc"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert path.stat().st_mode & 0o777 == 0o666 & ~umask  # not mkstemp's private 0600
 
 
 def test_read_loads_everything_and_closes(tmp_path):

@@ -40,6 +40,7 @@ def write_netcdf_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     os.close(fd)
     tmp = Path(tmp_name)
     try:
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual permissions
         ds.to_netcdf(tmp)
         with open(tmp, "rb+") as fh:
             os.fsync(fh.fileno())
@@ -49,6 +50,12 @@ def write_netcdf_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
         raise
     _fsync_dir(path.parent)
     return path
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def _fsync_dir(folder: Path) -> None:

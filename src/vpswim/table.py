@@ -164,18 +164,18 @@ def assemble_table(
         Naming (n, Bi, delta) of a grid point that is missing, given twice or
         flagged ``converged == 0``.
     """
-    points: dict[tuple[float, float, float], xr.Dataset] = {}
+    points: dict[tuple[float, float, float], tuple[dict[str, np.ndarray], tuple]] = {}
     methods: set[str] = set()
     for rec in records:
         validate_table(rec)
         methods.add(str(rec.attrs.get("method", "")))
-        for n in rec["n"].values:
-            for Bi in rec["Bi"].values:
-                for delta in rec["delta"].values:
-                    key = (float(n), float(Bi), float(delta))
-                    if key in points:
-                        raise TableError(f"point (n, Bi, delta) = {_fmt(key)} given twice")
-                    points[key] = rec.sel(n=[n], Bi=[Bi], delta=[delta])
+        arrays = {k: rec.variables[k].values for k in _DATA}
+        coords = [rec.variables[c].values for c in _GRID]
+        for idx in np.ndindex(*(c.size for c in coords)):
+            key = tuple(float(c[i]) for c, i in zip(coords, idx, strict=True))
+            if key in points:
+                raise TableError(f"point (n, Bi, delta) = {_fmt(key)} given twice")
+            points[key] = (arrays, idx)
     if not points:
         raise TableError("no point records to assemble")
     axes = [sorted({k[i] for k in points}) for i in range(3)]
@@ -185,13 +185,13 @@ def assemble_table(
            for k in _DATA}
     for idx in np.ndindex(shape):
         key = tuple(axes[i][idx[i]] for i in range(3))
-        rec = points.get(key)
-        if rec is None:
+        if key not in points:
             raise TableError(f"point (n, Bi, delta) = {_fmt(key)} is missing")
-        if int(rec["converged"].values.ravel()[0]) != 1:
+        arrays, local = points[key]
+        if int(arrays["converged"][local]) != 1:
             raise TableError(f"point (n, Bi, delta) = {_fmt(key)} did not converge")
         for k in _DATA:
-            out[k][idx] = rec[k].values[0, 0, 0]
+            out[k][idx] = arrays[k][local]
     if not method and len(methods) == 1:
         method = methods.pop()
     attrs = {**provenance(config), "method": method, "resolution": str(resolution)}
@@ -211,27 +211,29 @@ def validate_table(ds: xr.Dataset) -> None:
     coordinates are strictly ascending, n > 0, Bi > 0, 0 <= delta <= pi/2 and
     theta equals :data:`THETA_Y`.
     """
+    var = ds.variables
     for name, (dims, _, _) in SCHEMA.items():
-        if name not in ds.variables:
+        if name not in var:
             raise TableError(f"force table lacks the variable {name!r}")
-        if tuple(ds[name].dims) != dims:
+        if tuple(var[name].dims) != dims:
             raise TableError(
-                f"force-table variable {name!r} has dims {tuple(ds[name].dims)}, expected {dims}"
+                f"force-table variable {name!r} has dims {tuple(var[name].dims)}, expected {dims}"
             )
-    for name in ("n", "Bi", "delta"):
-        x = np.asarray(ds[name].values, float)
+    coords = {name: np.asarray(var[name].values, float) for name in ("n", "Bi", "delta", "theta")}
+    for name in _GRID:
+        x = coords[name]
         if x.size == 0 or not np.all(np.isfinite(x)) or np.any(np.diff(x) <= 0):
             raise TableError(
                 f"force-table coordinate {name!r} must be finite and strictly ascending"
             )
-    if ds["n"].values[0] <= 0 or ds["Bi"].values[0] <= 0:
+    if coords["n"][0] <= 0 or coords["Bi"][0] <= 0:
         raise TableError("force-table coordinates n and Bi must be positive")
-    delta = ds["delta"].values
+    delta = coords["delta"]
     if delta[0] < 0 or delta[-1] > np.pi / 2 + 1e-12:
         raise TableError(
             f"force-table delta must lie in [0, pi/2]; got [{delta[0]:.6g}, {delta[-1]:.6g}]"
         )
-    theta = ds["theta"].values
+    theta = coords["theta"]
     if theta.shape != THETA_Y.shape or not np.allclose(theta, THETA_Y, atol=1e-9):
         raise TableError("force-table theta must be linspace(0, pi, 33)")
 
