@@ -29,17 +29,18 @@ B_S_VALUES = np.geomspace(0.1, 1e3, 7)
 A_VALUES = np.linspace(0.005, 0.5, 200)
 
 
-def time_one_solve(law, repeats: int = 20) -> tuple[float, float]:
-    """Median wall time (s) of one W_s solve over a few (a, n, B_s), and the last W_s."""
+def time_one_solve(law, repeats: int = 20) -> tuple[float, float, float]:
+    """Median wall and CPU time (s) of one W_s solve over a few (a, n, B_s), and the last W_s."""
     cases = [(0.05, 1.0, 1.0), (0.15, 0.5, 10.0), (0.3, 2.0, 100.0), (0.01, 1.0, 1000.0)]
-    times = []
+    wall, cpu = [], []
     for _ in range(repeats):
         for a, n, B_s in cases:
             w = make_waveform("sine", a)
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             r = swim(w, n, B_s, law)
-            times.append(time.perf_counter() - t0)
-    return float(np.median(times)), r.W_s
+            wall.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
+    return float(np.median(wall)), float(np.median(cpu)), r.W_s
 
 
 def time_sweep(law) -> tuple[float, float, bool]:
@@ -56,9 +57,10 @@ def main() -> None:
         "ForceTable (synthetic table)": ForceTable(synthetic_table(n_values=N_VALUES)),
     }
     for name, law in laws.items():
-        t_one, W = time_one_solve(law)
+        t_one, cpu_one, W = time_one_solve(law)
         t_sweep, cpu, ok = time_sweep(law)
-        print(f"{name:30s} one W_s solve: {1e3 * t_one:6.2f} ms (median; W_s = {W:.6f})")
+        print(f"{name:30s} one W_s solve: {1e3 * t_one:6.2f} ms wall, {1e3 * cpu_one:6.2f} ms CPU "
+              f"(medians; W_s = {W:.6f})")
         print(f"{name:30s} sweep 3 n x 7 B_s x 200 a: {t_sweep:6.2f} s wall, {cpu:6.2f} s CPU "
               f"({'all converged' if ok else 'NOT all converged'})")
 
