@@ -399,3 +399,14 @@ def test_fields_record_round_trip(tmp_path):
     np.testing.assert_array_equal(ds["r_yield"].values, sol.r_yield)
     assert ds.attrs["delta"] == 0.05 and ds.attrs["Fx"] == sol.Fx and ds.attrs["converged"] == 1
     assert ds.attrs["method"] == "synthetic" and "git_hash" in ds.attrs
+
+
+def test_nan_yield_radius_stays_local():
+    """NaN (yielded zone reaching R) spoils only the interpolation intervals touching it."""
+    ds = synthetic_table(n_values=[1.0])
+    ds["r_yield"].values[0, 10, 15, :5] = np.nan
+    law = ForceTable(ds)
+    d, Bi = ds["delta"].values, ds["Bi"].values
+    assert np.isnan(law.r_yield(d[15], 1.0, Bi[10])).sum() == 5
+    assert np.isfinite(law.r_yield(d[25], 1.0, Bi[3])).all()
+    assert np.isfinite(law(d, 1.0, Bi[10])[0]).all()
