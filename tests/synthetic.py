@@ -1,7 +1,7 @@
 """Synthetic force tables for tests and benchmarks (stand-ins until the real table exists).
 
-Stable API (other test modules import it: ``from synthetic import ...`` or
-``from tests.synthetic import ...``):
+Stable API. Test modules import it as ``from synthetic import ...`` (pytest puts ``tests/``
+on sys.path; ``tests`` has no ``__init__.py``); scripts add ``tests/`` to sys.path first.
 
 - ``synthetic_forces(delta, n, Bi) -> (Fx, Fz)``: the analytic law behind the tables,
   vectorised, for 0 <= delta <= pi/2, Bi >= 0 and n in {n < 1, n = 1, n > 1}.
