@@ -19,6 +19,7 @@ from vpswim.asymptotics import (
     burrowing_power,
     burrowing_threshold,
     hancock_speed,
+    low_amplitude_plastic_efficiency,
     low_amplitude_plastic_speed,
     newtonian_speed,
     plastic_power_low_amplitude,
@@ -110,6 +111,18 @@ def test_low_amplitude_plastic_speed_against_the_full_swimmer(name, params):
         assert r.P == pytest.approx(plastic_power_low_amplitude(a, 2.0), rel=10 * a)
     assert errors[0] < errors[1] < errors[2] < 1e-3
     assert errors[0] < 1e-6
+
+
+def test_low_amplitude_plastic_efficiency_against_the_full_swimmer():
+    # With A = 4 the plastic law's axial drag f_z(0) = A pi/2 = 2 pi, as (2.9b) has it.
+    def law(delta, n, Bi):
+        Bi = np.asarray(Bi)
+        return -Bi * FX_PLASTIC * np.sin(delta), -Bi * 4.0 * (0.5 * np.pi - np.asarray(delta))
+
+    for a in (1e-4, 1e-3):
+        w = make_waveform("sine", a)
+        r = swim(w, 1.0, 5.0, law)
+        assert r.eta == pytest.approx(low_amplitude_plastic_efficiency(w, A=4.0), rel=2e-4)
 
 
 def test_low_amplitude_plastic_speed_solves_3_11_and_reverses_below_1e_minus_7():

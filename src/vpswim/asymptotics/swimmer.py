@@ -118,6 +118,18 @@ def low_amplitude_plastic_speed(
     return a**2 * (K / t - Q2(waveform))
 
 
+def low_amplitude_plastic_efficiency(
+    waveform: Waveform, f_x: float = FX_PLASTIC, A: float = A_FZ
+) -> float:
+    """eta ~ 2 pi B_s |W_s| / P = 2 pi |W_s| / (4 a f_x(pi/2)), low-amplitude plastic limit (§3.2).
+
+    Uses (2.21) with Q ~ 1 and the axial plastic drag |Fz(0)| = 2 pi Bi (2.9b), W_s
+    from (3.11) and P from :func:`plastic_power_low_amplitude`.
+    """
+    W_s = low_amplitude_plastic_speed(waveform, f_x, A)
+    return 2.0 * math.pi * abs(W_s) / (4.0 * waveform.amplitude * f_x)
+
+
 def burrowing_I(waveform: Waveform) -> float:
     """I(a) = int sin Phi tan Phi dzeta (3.17b)."""
     _, w, Phi = _quarter(waveform)
@@ -201,6 +213,7 @@ __all__ = [
     "Q2",
     "J_integral",
     "low_amplitude_plastic_speed",
+    "low_amplitude_plastic_efficiency",
     "burrowing_I",
     "burrowing_deficit",
     "burrowing_criterion",
