@@ -30,10 +30,12 @@ def quarter_period_rule(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Nodes and weights for integrals over 0 <= zeta <= 1/4, graded towards 1/4.
 
-    In s = 1/4 - zeta the panels are ``uniform - 1`` equal panels down to
-    s = 1/(4 uniform), then a geometric sequence of panels shrinking by
-    ``ratio`` down to ``s_min``, then [0, s_min]; each carries a ``points``-point
-    Gauss-Legendre rule. The result is read-only and cached.
+    In s = 1/4 - zeta, equal panels of width h = 1/(4 uniform) cover
+    h <= s <= 1/4; below h the panels [h ratio^k, h ratio^(k-1)], k = 1, 2, ...,
+    shrink geometrically until h ratio^k < ``s_min``, and a last panel reaches
+    s = 0. Each panel carries a ``points``-point Gauss-Legendre rule, so no node
+    lies on zeta = 1/4. With ``s_min >= h`` the rule is uniform. The result is
+    read-only and cached.
     """
     s0 = 0.25 / uniform
     geometric = s0 * ratio ** np.arange(1, int(np.ceil(np.log(s_min / s0) / np.log(ratio))) + 1)
