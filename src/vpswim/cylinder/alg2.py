@@ -52,14 +52,23 @@ PRESETS: dict[str, dict] = {
         GRID_PRESETS.items(), (1e-4, 1e-5, 1e-5), (30_000, 60_000, 100_000), strict=True
     )
 }
+#: Over-relaxation of G(u) in the gamma and lambda updates (1 = plain ALG2).
+RELAX = 1.6
 CHECK_EVERY = 10
+#: Force stationarity is judged over windows of this many checks.
+DRIFT_WINDOW = 5
+#: rho is rebalanced every BALANCE_EVERY checks ...
+BALANCE_EVERY = 5
 #: Rebalance rho when one residual exceeds the other by this factor ...
 BALANCE = 5.0
 #: ... multiplying or dividing it by this factor.
 RHO_STEP = 2.0
-#: Grow R - 1 by this factor when the yielded zone reaches the last cells, at most MAX_GROW times.
+#: Grow R - 1 by this factor when fluid yields beyond r = 1 + EDGE (R - 1) (checked once
+#: the energy gap is below GROW_GAP), at most MAX_GROW times.
 GROW = 1.6
-MAX_GROW = 4
+EDGE = 0.8
+GROW_GAP = 1e-2
+MAX_GROW = 5
 _GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)
 _GAUSS_T, _GAUSS_W = 0.5 * (_GAUSS_X + 1.0), 0.5 * _GAUSS_W
 
@@ -288,8 +297,16 @@ class _Run:
 
 
 def _iterate(disc: Discretisation, st: _State, n: float, Bi: float, delta: float,
-             tol: float, max_iter: int) -> _Run:
-    """ALG2 iterations until forces stationary, energy gap < tol and residual < tol."""
+             tol: float, max_iter: int, may_grow: bool) -> _Run:
+    """ALG2 iterations until forces stationary, energy gap < tol and residual < tol.
+
+    Every CHECK_EVERY iterations: the relative primal residual |G(u) - gamma| / |gamma|,
+    the relative dual residual rho |gamma - gamma_old| / |lambda| (which rho is
+    rebalanced against), the forces and the energy gap. If ``may_grow``, stops
+    early (reason "grow") once the gap is below GROW_GAP and fluid yields beyond
+    r = 1 + EDGE (R - 1).
+    """
+    edge = int(np.searchsorted(disc.rq, 1.0 + EDGE * (disc.grid.R - 1.0)))
     lifted = disc.lift(delta)
     U = (math.sin(delta), math.cos(delta))
     history: list[tuple[float, float]] = []
@@ -300,14 +317,16 @@ def _iterate(disc: Discretisation, st: _State, n: float, Bi: float, delta: float
         st.psi, st.wk = disc.solve_velocity(st.gamma - st.lam / st.rho, lifted)
         g = disc.strain(st.psi, st.wk)
         gamma_old = st.gamma
-        st.gamma = project(g + st.lam / st.rho, n, Bi, st.rho)
+        relaxed = RELAX * g + (1.0 - RELAX) * gamma_old
+        st.gamma = project(relaxed + st.lam / st.rho, n, Bi, st.rho)
+        st.lam = st.lam + st.rho * (relaxed - st.gamma)
         primal = g - st.gamma
-        st.lam = st.lam + st.rho * primal
         if it % CHECK_EVERY:
             continue
-        norm_g = math.sqrt(max(disc.inner(st.gamma, st.gamma), 1e-300))
-        res = math.sqrt(disc.inner(primal, primal)) / norm_g
-        dual = math.sqrt(disc.inner(st.gamma - gamma_old, st.gamma - gamma_old)) / norm_g
+        tiny = 1e-300
+        res = math.sqrt(disc.inner(primal, primal) / max(disc.inner(st.gamma, st.gamma), tiny))
+        step = st.gamma - gamma_old
+        dual = st.rho * math.sqrt(disc.inner(step, step) / max(disc.inner(st.lam, st.lam), tiny))
         Fx, Fz = disc.forces(st.lam, delta)
         D = disc.integral(dissipation(np.sqrt(np.sum(st.gamma**2, axis=0)), n, Bi))
         gap = abs(D + Fx * U[0] + Fz * U[1]) / D
@@ -318,24 +337,33 @@ def _iterate(disc: Discretisation, st: _State, n: float, Bi: float, delta: float
         if drift < tol and gap < tol and res < tol:
             reason = "forces stationary, energy gap and residual below tol"
             break
-        if res > BALANCE * dual:
-            st.rho *= RHO_STEP
-        elif dual > BALANCE * res:
-            st.rho /= RHO_STEP
+        if may_grow and gap < GROW_GAP and np.any(st.gamma[:, edge:] != 0.0):
+            reason = "grow"
+            break
+        if it % (BALANCE_EVERY * CHECK_EVERY) == 0:
+            if res > BALANCE * dual:
+                st.rho *= RHO_STEP
+            elif dual > BALANCE * res:
+                st.rho /= RHO_STEP
     return _Run(st, Fx, Fz, D, gap, res, it, reason != "max_iter", reason)
 
 
 def _remaining_change(history: list[tuple[float, float]]) -> float:
-    """Relative change still to come in (Fx, Fz), the last two changes extrapolated."""
-    if len(history) < 3:
+    """Relative change of (Fx, Fz) still to come.
+
+    The changes over the last two windows of DRIFT_WINDOW checks are
+    extrapolated geometrically (ratio capped at 0.95, so a stalled iteration
+    counts its last change 20 times).
+    """
+    w = DRIFT_WINDOW
+    if len(history) < 2 * w + 1:
         return math.inf
-    F = np.asarray(history[-3:])
-    scale = max(float(np.hypot(*F[-1])), 1e-300)
-    d1, d2 = np.abs(F[1] - F[0]), np.abs(F[2] - F[1])
-    q = np.clip(d2 / np.where(d1 > 0, d1, 1.0), 0.0, 0.999)
-    remaining = d2 * (1.0 + q / (1.0 - q))
-    floor = 1e-3 * scale  # a vanishing component is measured against |F|
-    return float(np.max(remaining / np.maximum(np.abs(F[-1]), floor)))
+    F0, F1, F2 = (np.asarray(history[i]) for i in (-2 * w - 1, -w - 1, -1))
+    d1, d2 = np.abs(F1 - F0), np.abs(F2 - F1)
+    q = np.clip(d2 / np.where(d1 > 0, d1, 1.0), 0.0, 0.95)
+    remaining = d2 / (1.0 - q)
+    floor = 1e-3 * max(float(np.hypot(*F2)), 1e-300)  # a vanishing component is measured vs |F|
+    return float(np.max(remaining / np.maximum(np.abs(F2), floor)))
 
 
 def _resolve(resolution: str | int) -> dict:
@@ -380,24 +408,32 @@ def solve(
     tol = preset["tol"] if tol is None else tol
     max_iter = preset["max_iter"] if max_iter is None else max_iter
     rho = max(Bi, 1.0)
-    previous = warm_start
+    disc = Discretisation(make_grid(n, Bi, delta, resolution, R))
+    st = (_warm_state(disc, warm_start, n, Bi, delta, rho) if warm_start is not None
+          else _cold_state(disc, delta, rho))
     total = 0
     for growth in range(MAX_GROW + 1):
-        grid = make_grid(n, Bi, delta, resolution, R)
-        disc = Discretisation(grid)
-        st = (_warm_state(disc, previous, n, Bi, delta, rho) if previous is not None
-              else _cold_state(disc, delta, rho))
-        run = _iterate(disc, st, n, Bi, delta, tol, max_iter - total)
+        run = _iterate(disc, st, n, Bi, delta, tol, max_iter - total, growth < MAX_GROW)
         total += run.iterations
-        sol = _solution(disc, run, n, Bi, delta, total, time.perf_counter() - start, growth)
-        r_y = outer_yield_radius(sol.r, sol.gammadot, n)
-        edge = sol.r[-2 * len(_GAUSS_T)]
-        if not (np.any(np.isnan(r_y)) or np.nanmax(r_y) > edge) or growth == MAX_GROW:
+        if run.reason != "grow":
             break
-        R = 1.0 + GROW * (grid.R - 1.0)
-        log.info("yielded zone reaches R = %.3g; growing to %.3g", grid.R, R)
-        previous, rho = sol, run.state.rho
-    return sol
+        grid = disc.grid.extended(1.0 + GROW * (disc.grid.R - 1.0))
+        log.info("yielded zone reaches R = %.4g; extending to %.4g", disc.grid.R, grid.R)
+        disc, st = Discretisation(grid), _extended_state(run.state, grid)
+    return _solution(disc, run, n, Bi, delta, total, time.perf_counter() - start, growth)
+
+
+def _extended_state(st: _State, grid: Grid) -> _State:
+    """Iterates on an outward extension of the grid: zero velocity and stress in the new cells."""
+    ndof, nq = 2 * len(grid.r), len(_GAUSS_T) * (len(grid.r) - 1)
+
+    def pad(a: np.ndarray, axis: int, size: int) -> np.ndarray:
+        width = [(0, 0)] * a.ndim
+        width[axis] = (0, size - a.shape[axis])
+        return np.pad(a, width)
+
+    return _State(pad(st.psi, 0, ndof), pad(st.wk, 0, ndof), pad(st.gamma, 1, nq),
+                  pad(st.lam, 1, nq), st.rho)
 
 
 def _solution(disc: Discretisation, run: _Run, n: float, Bi: float, delta: float,

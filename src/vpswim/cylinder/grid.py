@@ -37,6 +37,8 @@ LAYER_CAP = 0.5
 R_MARGIN = 1.6
 #: Smallest initial R for oblique motion (delta > 0).
 R_OBLIQUE = 4.0
+#: Smallest ratio of successive cell sizes when a grid is extended outwards.
+GROWTH_MIN = 1.1
 
 
 @dataclass(frozen=True)
@@ -57,6 +59,19 @@ class Grid:
     def theta(self) -> np.ndarray:
         """Azimuthal nodes j pi / M, j = 0..M."""
         return np.linspace(0.0, np.pi, self.M + 1)
+
+    def extended(self, R: float) -> Grid:
+        """This grid with cells appended (sizes growing geometrically, ratio >= GROWTH_MIN) to >= R.
+
+        The old nodes are kept, so that a solution carries over exactly.
+        """
+        h = self.r[-1] - self.r[-2]
+        q = max((self.r[-1] - self.r[-2]) / (self.r[-2] - self.r[-3]), GROWTH_MIN)
+        nodes = list(self.r)
+        while nodes[-1] < R:
+            h *= q
+            nodes.append(nodes[-1] + h)
+        return Grid(r=np.asarray(nodes), M=self.M, layer=self.layer, m_layer=self.m_layer)
 
     def describe(self) -> dict:
         """JSON-ready summary for reports."""
