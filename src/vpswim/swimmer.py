@@ -21,7 +21,7 @@ from scipy.optimize import brentq
 from scipy.optimize.elementwise import find_root
 from tqdm.auto import tqdm
 
-from vpswim._checks import require_range
+from vpswim._checks import ParameterError, require_range
 from vpswim.forcelaw import ForceLaw, extend
 from vpswim.io import provenance
 from vpswim.kinematics import (
@@ -271,9 +271,12 @@ def sweep(
         ``W_s``, ``P``, ``eta``, ``converged`` on (n, B_s, a) and ``Q`` on (a).
     """
     params = dict(waveform_params or {})
-    a = np.asarray(a_values, dtype=float)
+    a = np.atleast_1d(np.asarray(a_values, dtype=float))
     n_grid = np.asarray([require_range("n", x, 0.0, lo_open=True) for x in n_values])
     B_grid = np.asarray([require_range("B_s", x, 0.0) for x in B_s_values])
+    for name, values in (("a", a), ("n", n_grid), ("B_s", B_grid)):
+        if values.ndim != 1 or values.size == 0:
+            raise ParameterError(f"{name} values must be a non-empty list of numbers")
     waveforms = [make_waveform(waveform_name, x, **params) for x in a]
     zeta, _ = quarter_period_rule()
     Phi = np.stack([slope_angle(w, zeta) for w in waveforms])
@@ -308,25 +311,23 @@ def sweep(
             "a": ("a", a, {"long_name": "wave amplitude / wavelength", **one}),
         },
     )
-    ds.attrs.update(_attributes(waveforms[0] if waveforms else None, waveform_name, params, law,
-                                force_law, config))
+    ds.attrs.update(_attributes(waveforms[0], law, force_law, config))
     return ds
 
 
-def _attributes(waveform: Waveform | None, name: str, params: dict, law: ForceLaw,
-                force_law: str | None, config: dict | None) -> dict[str, str]:
+def _attributes(waveform: Waveform, law: ForceLaw, force_law: str | None,
+                config: dict | None) -> dict[str, str]:
     if force_law is None:
         force_law = str(getattr(law, "name", None) or getattr(law, "path", None)
                         or type(law).__name__)
-    full = waveform_params(waveform) if waveform is not None else params
     prov = provenance(config)
     if config is None:  # leave the caller's own provenance "config" (if any) in charge
         del prov["config"]
     return {
-        "title": f"vpswim swimmer sweep ({name})",
+        "title": f"vpswim swimmer sweep ({waveform.name})",
         "Conventions": "CF-1.10",
-        "waveform": name,
-        "waveform_params": json.dumps(full, sort_keys=True),
+        "waveform": waveform.name,
+        "waveform_params": json.dumps(waveform_params(waveform), sort_keys=True),
         "force_law": force_law,
         **prov,
     }
