@@ -17,7 +17,7 @@ from vpswim.kinematics import (
     segment_speed,
     slope_angle,
 )
-from vpswim.swimmer import sweep, swim, thrust
+from vpswim.swimmer import efficiency, sweep, swim, thrust
 from vpswim.waveforms import make_waveform
 
 NEWTONIAN = NewtonianLaw()
@@ -168,3 +168,13 @@ def test_unbracketed_root_is_reported_not_raised():
     ds = sweep("sine", [0.1, 0.2], [1.0], [1.0], pushing, progress=False)
     assert not ds.converged.values.any() and np.isnan(ds.W_s.values).all()
     assert "config" not in ds.attrs and ds.attrs["git_hash"]
+
+
+def test_efficiency_vanishes_linearly_as_W_s_goes_to_zero():
+    # (2.21) with a yield stress: |W_s|^(n+1) |Fz(0, n, B_s/|W_s|^n)| ~ 2 pi B_s |W_s|
+    Q, P, n, B_s = 1.1, 3.0, 0.7, 5.0
+    W = np.array([1e-5, 1e-6, -1e-6, 0.0, 1e-300])
+    eta = efficiency(W, Q, P, n, B_s, window_law)
+    assert eta[0] / eta[1] == pytest.approx(10.0, rel=1e-9)
+    assert eta[2] == eta[1] and eta[3] == 0.0 and eta[4] == 0.0
+    assert eta[1] == pytest.approx(Q * 2 * np.pi * B_s * 1e-6 / P, rel=1e-12)
