@@ -84,7 +84,10 @@ def J_integral(waveform: Waveform) -> float:
 
         J = 1 - log 4 + int_0^{1/4} [c / X_1'(zeta) - 1/(1/4 - zeta)] dzeta,
 
-    a regular integral. For the sinusoid this is J = 1 - log(pi) = -0.1447.
+    a regular integral. For the sinusoid this is J = 1 - log(pi) = -0.1447; the
+    paper quotes J ~ 1.24 = 1 + log(4/pi), as if the -log 4 had been dropped.
+    The full swimmer with the plastic law (3.6)-(3.7) approaches (3.11) with
+    the value here (tests/test_asymptotics_swimmer.py), not with 1.24.
     """
     zeta, w, dX1, c = _monotone_quarter(waveform)
     return float(1.0 - math.log(4.0) + np.dot(w, c / dX1 - 1.0 / (0.25 - zeta)))
