@@ -11,13 +11,15 @@ on sys.path; ``tests`` has no ``__init__.py``); scripts add ``tests/`` to sys.pa
   the default delta grid: 0, ``n_window`` log-spaced values in [delta_min, delta_split]
   (the reorientation window) and ``n_outer`` uniform values up to pi/2 (30 values).
 - ``synthetic_table(n_values=N_VALUES, Bi_values=BI_VALUES, delta_values=None, *,
-  unconverged=(), corrupt=1.5, attrs=None) -> xr.Dataset``: a table in the exact schema of
-  ``vpswim.table`` (validate_table passes). ``unconverged`` lists index triples
-  (i_n, i_Bi, i_delta) flagged ``converged = 0``, their Fx, Fz multiplied by ``corrupt``
-  as a failed solve might leave them.
+  unconverged=(), corrupt=1.5, attrs=None, law=None) -> xr.Dataset``: a table in the exact
+  schema of ``vpswim.table`` (validate_table passes) of the forces ``law(delta, n, Bi)``
+  (default ``synthetic_forces``). ``unconverged`` lists index triples (i_n, i_Bi, i_delta)
+  flagged ``converged = 0``, their Fx, Fz multiplied by ``corrupt`` as a failed solve
+  might leave them.
 - ``synthetic_solution(n, Bi, delta, *, converged=True) -> CylinderSolution``: a hand-built
   solution (8 radii x 17 azimuths, fields zero) carrying the synthetic forces; monkeypatch
   it in place of ``vpswim.solve_cylinder`` to test the workflow without the solver.
+- ``viscous_scale(n, Bi) -> g``: the viscous part of the law (below), for building variants.
 - Constants ``N_VALUES = (0.5, 1.0, 2.0)``, ``BI_VALUES = 2.0**arange(-10, 11)``, ``S_C``, ``F0``.
 
 The law has the structure of §2.1 with s = alpha_n Bi^(2/(n+1)) delta (A.2):
@@ -33,7 +35,7 @@ sqrt(1 + Bi)] for n = 1 ((2.7) as Bi -> 0, subdominant to Bi as Bi -> oo) and
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 import numpy as np
 import xarray as xr
@@ -51,7 +53,9 @@ S_C = 2.0 * np.sqrt(3.0)
 F0 = np.pi * S_C
 
 
-def _viscous_scale(n: np.ndarray, Bi: np.ndarray) -> np.ndarray:
+def viscous_scale(n: ArrayLike, Bi: ArrayLike) -> np.ndarray:
+    """The viscous drag scale g(n, Bi) of the module docstring (low-Bi limits of §2.1)."""
+    n, Bi = np.asarray(n, float), np.asarray(Bi, float)
     with np.errstate(divide="ignore", invalid="ignore"):
         thin = 2 * np.pi * (1.0 / n - 1.0) ** n
         newt = 2 * np.pi / (np.log1p(1.0 / Bi) * np.sqrt(1.0 + Bi))
@@ -65,7 +69,7 @@ def synthetic_forces(
     """The analytic drag (Fx, Fz) of the module docstring (both <= 0)."""
     delta, n, Bi = np.broadcast_arrays(*(np.asarray(x, float) for x in (delta, n, Bi)))
     s = window_coordinate(delta, n, Bi)
-    g = _viscous_scale(n, Bi)
+    g = viscous_scale(n, Bi)
     f_x = F0 + (FX_PLASTIC - F0) * np.sin(delta) ** 2
     Fx = -Bi * f_x * np.tanh(s / S_C) - 2.0 * g * np.sin(delta)
     Fz = -(2 * np.pi * Bi + g) * np.cos(delta)
@@ -104,13 +108,14 @@ def synthetic_table(
     unconverged: Iterable[tuple[int, int, int]] = (),
     corrupt: float = 1.5,
     attrs: Mapping[str, str] | None = None,
+    law: Callable[..., tuple[np.ndarray, np.ndarray]] | None = None,
 ) -> xr.Dataset:
-    """A force table in the schema of :mod:`vpswim.table`, from :func:`synthetic_forces`."""
+    """A force table in the schema of :mod:`vpswim.table`, from ``law`` (synthetic_forces)."""
     n = np.asarray(list(n_values), float)
     Bi = np.asarray(list(Bi_values), float)
     delta = window_delta_grid() if delta_values is None else np.asarray(list(delta_values), float)
     N, B, Dl = np.meshgrid(n, Bi, delta, indexing="ij")
-    Fx, Fz = synthetic_forces(Dl, N, B)
+    Fx, Fz = (law or synthetic_forces)(Dl, N, B)
     r_y = synthetic_r_yield(Dl, N, B)
     converged = np.ones(N.shape, np.int8)
     for idx in unconverged:

@@ -10,16 +10,20 @@ import pytest
 import xarray as xr
 from scipy.interpolate import RegularGridInterpolator
 from synthetic import (
+    F0,
     N_VALUES,
+    S_C,
     synthetic_forces,
     synthetic_r_yield,
     synthetic_solution,
     synthetic_table,
+    viscous_scale,
     window_delta_grid,
 )
 
 from vpswim import ParameterError
 from vpswim.asymptotics.cylinder import (
+    FX_PLASTIC,
     newtonian_forces,
     powerlaw_axial_force,
     window_coordinate,
@@ -168,17 +172,34 @@ def test_interpolant_passes_through_the_table(n):
     assert np.all(Fx[:, 0] == 0) and np.all(np.abs(Fz[:, -1]) < 1e-12 * np.abs(Fz[:, 0]))
 
 
-# Measured on the default synthetic table (30 delta, Bi step 2) with 20 000 off-grid points:
-# Fx 1.4e-2 (n = 1/2), 5.8e-3 (n = 1), 5.3e-3 (n = 2); Fz <= 1.1e-3; delta_f <= 6e-3 rad.
-# With the Bi step halved to sqrt(2): Fx <= 5.6e-3 for all three n.
-BOUNDS = {0.5: (2e-2, 2e-3, 1e-2), 1.0: (1e-2, 1e-3, 5e-3), 2.0: (1e-2, 1e-3, 5e-3)}
+def algebraic_forces(delta, n, Bi):
+    """A second analytic law: algebraic window profile, other f_x(delta) and f_z(delta)."""
+    delta, n, Bi = np.broadcast_arrays(*(np.asarray(x, float) for x in (delta, n, Bi)))
+    s = window_coordinate(delta, n, Bi) / S_C
+    g = viscous_scale(n, Bi)
+    f_x = F0 + (FX_PLASTIC - F0) * np.sin(delta)
+    Fx = -Bi * f_x * s / np.sqrt(1 + s**2) - 2 * g * np.sin(delta)
+    Fz = -(2 * np.pi * Bi * (1 - 0.3 * np.sin(delta) ** 2) + g) * np.cos(delta)
+    return Fx, Fz
 
 
+# Measured with 20 000 off-grid points on the default synthetic table (30 delta, Bi step 2):
+# Fx 1.35e-2 (n = 1/2), 6.6e-3 (n = 1), 5.3e-3 (n = 2); Fz <= 1.1e-3; delta_f <= 5.4e-3 rad;
+# the algebraic law: Fx <= 1.3e-2, Fz <= 1.4e-3, delta_f <= 5e-3 rad.
+BOUNDS = {0.5: (2e-2, 2e-3, 1e-2), 1.0: (1e-2, 2e-3, 5e-3), 2.0: (1e-2, 2e-3, 5e-3)}
+
+
+@pytest.mark.parametrize("law", [synthetic_forces, algebraic_forces])
 @pytest.mark.parametrize("n", N_VALUES)
-def test_interpolation_error_bound(n):
+def test_interpolation_error_bound(n, law):
+    table = LAW if law is synthetic_forces else ForceTable(synthetic_table(law=law))
     delta, Bi = _off_grid(TABLE, 20000, RNG_SEED)
-    ex, ez, ef = _errors(LAW, delta, n, Bi)
-    print(f"n = {n}: max rel err Fx {ex:.2e}, Fz {ez:.2e}; max |err delta_f| {ef:.2e} rad")
+    Fx, Fz = table(delta, n, Bi)
+    Tx, Tz = law(delta, n, Bi)
+    ex, ez = np.max(np.abs(Fx / Tx - 1)), np.max(np.abs(Fz / Tz - 1))
+    ef = np.max(np.abs(np.arctan(Fx / Fz) - np.arctan(Tx / Tz)))
+    print(f"{law.__name__} n = {n}: max rel err Fx {ex:.2e}, Fz {ez:.2e}; "
+          f"max |err delta_f| {ef:.2e} rad")
     assert ex < BOUNDS[n][0] and ez < BOUNDS[n][1] and ef < BOUNDS[n][2]
 
 

@@ -254,10 +254,11 @@ class ForceTable:
     Interpolation (per tabulated n). Fx and Fz are written as
     Fx = -sin(delta) exp(Q_x), Fz = -cos(delta) exp(Q_z): Q_x and Q_z are even about
     delta = 0 and pi/2 (the symmetries of :func:`vpswim.forcelaw.extend`), so the
-    nodes nearest each end are reflected across it, and the 0/0 ends (Fx at 0, Fz at
-    pi/2) are never used. Q_x, Q_z are interpolated by PCHIP (monotone cubic) in
-    eta = asinh(delta/delta_0), delta_0 the smallest positive tabulated delta, along
-    each Bi row, then by PCHIP in log Bi. In (log Bi, log delta) the reorientation
+    nodes nearest each end are reflected across it; at the 0/0 ends (Fx at 0, Fz at
+    pi/2), never read from the table, Q is extrapolated as an even quadratic. Q_x, Q_z
+    are interpolated by PCHIP (monotone cubic) in eta = asinh(delta/delta_0),
+    delta_0 the smallest positive tabulated delta, along each Bi row, then by PCHIP
+    in log Bi. In (log Bi, log delta) the reorientation
     window delta ~ Bi^(-2/(n+1)) (2.9) is a straight band of O(1) width across which
     Q_x bends from slope 0 (Fx proportional to delta) to slope -1 (Fx ~ Bi f_x): a
     delta grid log-spaced through the window (a few nodes per factor e) resolves it.
@@ -492,19 +493,33 @@ def _fill_rows(eta: np.ndarray, q: np.ndarray, good: np.ndarray) -> np.ndarray:
 def _mirrored_nodes(
     delta: np.ndarray, delta0: float, q: np.ndarray, on: np.ndarray, good: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """eta-nodes where Q is defined (``on``) plus reflections across delta = 0 and pi/2.
+    """eta-nodes where Q is defined (``on``), both ends, and reflections across them.
 
-    Q is even about both ends (see :class:`ForceTable`), so the nodes nearest each end
-    are reflected: delta -> -delta and delta -> pi - delta. Returns the ascending
+    Q is even about delta = 0 and pi/2 (see :class:`ForceTable`). A missing end value
+    (the 0/0 ends) is extrapolated as Q_end + c (delta - delta_end)^2 through the two
+    nearest nodes; then the nodes nearest each end are reflected (delta -> -delta,
+    delta -> pi - delta), so PCHIP has zero slope at both ends. Returns the ascending
     nodes eta = asinh(delta/delta0) and the values, delta moved to the front.
     """
     d = delta[on]
     q = _fill_rows(np.arcsinh(d / delta0), q[:, :, on], good[:, :, on])
-    m = min(_MIRRORED, d.size)
-    lo = np.nonzero(d[:m] > 0)[0]
-    hi = d.size - m + np.nonzero(d[-m:] < np.pi / 2 - 1e-12)[0]
+    if d[0] > 0:
+        d, q = np.concatenate([[0.0], d]), np.concatenate([_even_end(0.0, d, q)[None], q])
+    if d[-1] < np.pi / 2:
+        top = _even_end(np.pi / 2, d[::-1], q[::-1])
+        d, q = np.concatenate([d, [np.pi / 2]]), np.concatenate([q, top[None]])
+    m = min(_MIRRORED, d.size - 1)
+    lo, hi = np.arange(1, m + 1), np.arange(d.size - 1 - m, d.size - 1)
     nodes = np.concatenate([-d[lo][::-1], d, np.pi - d[hi][::-1]])
     return np.arcsinh(nodes / delta0), np.concatenate([q[lo][::-1], q, q[hi][::-1]])
+
+
+def _even_end(end: float, d: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Value at ``end`` of the even quadratic through the first two nodes (d[0], d[1])."""
+    if d.size < 2:
+        return q[0].copy()
+    ea, eb = (d[0] - end) ** 2, (d[1] - end) ** 2
+    return (q[0] * eb - q[1] * ea) / (eb - ea)
 
 
 def _pchip_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
