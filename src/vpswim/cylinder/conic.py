@@ -38,11 +38,13 @@ WALL_FRACTION = 0.15
 #: Quadrature rule of :mod:`vpswim.cylinder.conic_discrete` (half the cones of "quarter",
 #: forces within 0.02% of it at 48 and 96 cells).
 QUADRATURE = "diagonal"
-#: Observed order of grid convergence of the forces (1.4-1.8 in transverse and window
-#: cases, 2 in axial ones) used for Richardson extrapolation.
+#: Richardson extrapolation: the order is observed per quantity from three nested
+#: grids (N, N/2, N/4) and clipped to ORDER_RANGE; RICHARDSON_ORDER (typical of Fx:
+#: 1.4-1.8 measured) stands in when the three values are not monotone.
 RICHARDSON_ORDER = 1.5
+ORDER_RANGE = (1.0, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson``
-#: adds a solve with half the cells on the same R and extrapolates F and D.
+#: adds solves with 1/2 and 1/4 of the cells on the same R and extrapolates F and D.
 PRESETS: dict[str, dict] = {
     "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION, "quadrature": QUADRATURE},
     "default": {"nr": 48, "ntheta": 48, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
@@ -184,11 +186,12 @@ def solve(
             break
         R = 1.0 + 2.0 * (R - 1.0)
     fine = levels[-1]
-    coarse = None
+    coarse = []
     if spec.get("richardson"):
-        half = {**spec, "nr": spec["nr"] // 2, "ntheta": spec["ntheta"] // 2}
-        coarse = _run(n, Bi, U, R, half, tol)
-        levels.append(coarse)
+        for k in (2, 4):
+            coarse.append(_run(n, Bi, U, R, {**spec, "nr": spec["nr"] // k,
+                                             "ntheta": spec["ntheta"] // k}, tol))
+        levels += coarse
     sol = _solution(n, Bi, delta, U, fine, coarse, R, spec, tol)
     sol.iterations = sum(lv.res.iterations for lv in levels)
     sol.grid["solves"] = len(levels)
@@ -196,33 +199,47 @@ def solve(
     return sol
 
 
+def richardson(f: np.ndarray) -> tuple[float, float]:
+    """Extrapolate f = (f_N, f_N/2, f_N/4) from nested grids; return (value, order).
+
+    The order p = log2((f_N/4 - f_N/2) / (f_N/2 - f_N)), clipped to ORDER_RANGE,
+    or RICHARDSON_ORDER if the sequence is not monotone.
+    """
+    d1, d2 = f[0] - f[1], f[1] - f[2]
+    ratio = d2 / d1 if d1 != 0.0 else 0.0
+    p = float(np.clip(math.log2(ratio), *ORDER_RANGE)) if ratio > 1.0 else RICHARDSON_ORDER
+    return float(f[0] + d1 / (2.0**p - 1.0)), p
+
+
 def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _Level,
-              coarse: _Level | None, R: float, spec: dict, tol: float) -> CylinderSolution:
-    """Assemble the solution; with ``coarse`` (the same R, half the cells) the forces
-    and D are Richardson-extrapolated with order RICHARDSON_ORDER and the size of
-    the correction is recorded as the error estimate."""
+              coarse: list[_Level], R: float, spec: dict, tol: float) -> CylinderSolution:
+    """Assemble the solution; with ``coarse`` (the same R, 1/2 and 1/4 of the cells)
+    Fx, Fz and D are Richardson-extrapolated and the size of each correction is
+    recorded in ``grid`` as its error estimate."""
     disc, res, r_y = fine.disc, fine.res, fine.r_y
     F, D = np.array(res.F, dtype=float), fine.D
     grid_extra: dict = {}
-    if coarse is not None:
-        c = 1.0 / (2.0**RICHARDSON_ORDER - 1.0)
-        F_r, D_r = F + c * (F - coarse.res.F), D + c * (D - coarse.D)
-        grid_extra = {"richardson_order": RICHARDSON_ORDER,
+    if coarse:
+        seq = [fine, *coarse]
+        (Fx_r, px), (Fz_r, pz), (D, _) = (
+            richardson(np.array(v)) for v in ([lv.res.F[0] for lv in seq],
+                                              [lv.res.F[1] for lv in seq], [lv.D for lv in seq]))
+        grid_extra = {"richardson_orders": [px, pz],
                       "Fx_unextrapolated": float(F[0]), "Fz_unextrapolated": float(F[1]),
-                      "Fx_error_estimate": float(abs(F_r[0] - F[0])),
-                      "Fz_error_estimate": float(abs(F_r[1] - F[1]))}
-        F, D = F_r, D_r
+                      "Fx_error_estimate": float(abs(Fx_r - F[0])),
+                      "Fz_error_estimate": float(abs(Fz_r - F[1]))}
+        F = np.array([Fx_r, Fz_r])
     Fx, Fz = float(F[0]), float(F[1])
     energy_gap = abs(D + Fx * U[0] + Fz * U[1]) / D
     gd_q = np.where(_yielded(res, Bi), res.gammadot, 0.0)
     fields = disc.nodal_fields(res.y, U)
     gammadot = _nodal(disc, gd_q)
     gammadot[gammadot < 0.0] = 0.0
-    statuses = [res.status] + ([] if coarse is None else [coarse.res.status])
+    statuses = [lv.res.status for lv in (fine, *coarse)]
     solved = all(st in ("Solved", "AlmostSolved") for st in statuses)
     inside = bool(np.isfinite(r_y).all())
     gap_ok = energy_gap <= max(GAP_TOL, 100.0 * tol)
-    residual = res.gap if coarse is None else max(res.gap, coarse.res.gap)
+    residual = max(lv.res.gap for lv in (fine, *coarse))
     converged = solved and inside and gap_ok
     if not solved:
         reason = f"clarabel status {', '.join(statuses)}"
