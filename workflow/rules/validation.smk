@@ -1,0 +1,21 @@
+# The paper's quantitative claims checked against the force table and the swimmer sweeps
+# (issue 6): vpswim.validation renders results/validation.md and results/validation.csv.
+
+
+rule validation:
+    input:
+        table="results/table.nc",
+        sweeps=expand("results/sweeps/{name}.nc", name=list(config["sweeps"])),
+    output:
+        md="results/validation.md",
+        csv="results/validation.csv",
+    log:
+        "logs/validation.log",
+    params:
+        sweep_names=list(config["sweeps"]),
+    threads: 1
+    script:
+        "../scripts/validation.py"
+
+
+TARGETS += ["results/validation.md", "results/validation.csv"]
