@@ -80,11 +80,14 @@ def test_transverse_motion_has_no_axial_force():
     np.testing.assert_allclose(sol.w, 0.0, atol=1e-12)
 
 
+@pytest.mark.slow
 def test_second_order_grid_convergence():
-    """Observed order of Fx on an oblique case, grids refined in r and theta at fixed R."""
-    F = [alg2.solve(1.0, 10.0, math.pi / 4, resolution=N, tol=1e-6, R=8.0).Fx for N in (12, 24, 48)]
-    order = math.log2(abs(F[0] - F[1]) / abs(F[1] - F[2]))
-    assert order > 1.8
+    """Observed order of (Fx, Fz) on an oblique case, grids refined in r and theta at fixed R."""
+    sols = [alg2.solve(1.0, 2.0, math.pi / 4, resolution=N, tol=1e-6, R=14.0) for N in (8, 16, 32)]
+    assert all(s.grid["R"] == 14.0 for s in sols)  # no growth: the same domain
+    for F in ([s.Fx for s in sols], [s.Fz for s in sols]):
+        order = math.log2(abs(F[0] - F[1]) / abs(F[1] - F[2]))
+        assert order > 1.8
 
 
 @pytest.mark.slow

@@ -1,0 +1,109 @@
+"""Benchmark the cylinder solvers over the fixed case set of issue 3.
+
+Usage::
+
+    python benchmarks/cylinder.py --methods alg2[,conic] [--resolution default]
+                                  [--cases n1_Bi10_perp,...] [--no-double]
+
+For each case and method it prints iterations, seconds, Fx, Fz, the energy
+gap, the peak memory of the solve (tracemalloc) and the relative change of
+(Fx, Fz) when the resolution is doubled. With two or more methods it also
+prints, per case, the time ratio and the relative force difference of each
+method against the first, and the median and total time ratios.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import statistics
+import sys
+import time
+import tracemalloc
+
+from vpswim.cylinder import METHODS, solve_cylinder
+
+#: name -> (n, Bi, delta)
+CASES: dict[str, tuple[float, float, float]] = {
+    "n1_Bi10_perp": (1.0, 10.0, math.pi / 2),
+    "n1_Bi100_perp": (1.0, 100.0, math.pi / 2),
+    "n1_Bi1000_perp": (1.0, 1000.0, math.pi / 2),
+    "n1_Bi4096_perp": (1.0, 4096.0, math.pi / 2),
+    "n1_Bi100_d0.05": (1.0, 100.0, 0.05),
+    "n1_Bi100_d1e-3": (1.0, 100.0, 1e-3),
+    "n1_Bi1000_d1e-3": (1.0, 1000.0, 1e-3),
+    "n0.5_Bi10_perp": (0.5, 10.0, math.pi / 2),
+    "n2_Bi10_perp": (2.0, 10.0, math.pi / 2),
+}
+#: A resolution and the one with twice the cells in each direction.
+DOUBLED = {"coarse": "default", "default": "paper"}
+
+
+def doubled(resolution: str | int) -> str | int | None:
+    """The doubled resolution (None when no preset is finer)."""
+    if isinstance(resolution, int):
+        return 2 * resolution
+    return DOUBLED.get(resolution)
+
+
+def run(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
+    """One solve with its wall time and peak traced memory."""
+    tracemalloc.start()
+    start = time.perf_counter()
+    sol = solve_cylinder(*case, method=method, resolution=resolution)
+    seconds = time.perf_counter() - start
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    return {"sol": sol, "seconds": seconds, "peak_MB": peak / 2**20}
+
+
+def rel_change(a, b) -> float:
+    """max relative change of (Fx, Fz) from solution a to b, relative to |F| of a."""
+    scale = math.hypot(a.Fx, a.Fz)
+    return max(abs(b.Fx - a.Fx), abs(b.Fz - a.Fz)) / scale
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--methods", default="alg2", help="comma-separated names from METHODS")
+    parser.add_argument("--resolution", default="default")
+    parser.add_argument("--cases", default=",".join(CASES), help="comma-separated case names")
+    parser.add_argument("--no-double", action="store_true", help="skip the doubled resolution")
+    args = parser.parse_args(argv)
+    methods = args.methods.split(",")
+    cases = args.cases.split(",")
+    unknown = [m for m in methods if m not in METHODS] + [c for c in cases if c not in CASES]
+    if unknown:
+        parser.error(f"unknown method or case: {', '.join(unknown)}")
+    resolution = int(args.resolution) if args.resolution.isdigit() else args.resolution
+    fine = None if args.no_double else doubled(resolution)
+    print(f"# resolution {resolution}, doubled {fine}, methods {methods}", flush=True)
+    print(f"{'case':17s} {'method':6s} {'iters':>6s} {'sec':>8s} {'Fx':>14s} {'Fz':>14s} "
+          f"{'gap':>8s} {'MB':>7s} {'dF(2x)':>8s} conv", flush=True)
+    times: dict[str, list[float]] = {m: [] for m in methods}
+    results: dict[str, dict[str, dict]] = {}
+    for name in cases:
+        results[name] = {}
+        for method in methods:
+            out = run(method, CASES[name], resolution)
+            sol = out["sol"]
+            change = rel_change(sol, run(method, CASES[name], fine)["sol"]) if fine else math.nan
+            times[method].append(out["seconds"])
+            results[name][method] = out
+            print(f"{name:17s} {method:6s} {sol.iterations:6d} {out['seconds']:8.2f} "
+                  f"{sol.Fx:14.7g} {sol.Fz:14.7g} {sol.energy_gap:8.1e} {out['peak_MB']:7.1f} "
+                  f"{change:8.1e} {int(sol.converged)}", flush=True)
+        for method in methods[1:]:
+            a, b = results[name][methods[0]], results[name][method]
+            print(f"{name:17s} {method}/{methods[0]}: time ratio "
+                  f"{b['seconds'] / a['seconds']:.3g}, force difference "
+                  f"{rel_change(a['sol'], b['sol']):.2e}", flush=True)
+    for method in methods[1:]:
+        ratios = [b / a for a, b in zip(times[methods[0]], times[method], strict=True)]
+        print(f"# {method}/{methods[0]}: median time ratio {statistics.median(ratios):.3g}, "
+              f"total {sum(times[method]) / sum(times[methods[0]]):.3g}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
