@@ -26,9 +26,7 @@ def energy_identity(inp: Inputs) -> list[Check]:
                      + ds["Fz"].values * np.cos(delta)) / ds["D"].values
         stored = float(np.nanmax(ds["energy_gap"].values))
         worst = np.unravel_index(int(np.argmax(np.nan_to_num(gap, nan=np.inf))), gap.shape)
-        where = ", ".join(f"{c} = {float(ds[c].values[j]):.4g}"
-                          for c, j in zip(("n", "Bi", "delta"), worst, strict=True))
-        note = f"worst at {where}; stored energy_gap max {stored:.3g}"
+        note = f"worst at {_where(ds, worst)}; stored energy_gap max {stored:.3g}"
         value = float(gap[worst])
         return claim.verdict(value, bool(value <= 1e-3 and stored <= 1e-3), "<= 1e-3 (and "
                              "stored energy_gap)", note)
@@ -106,10 +104,13 @@ def convergence(inp: Inputs) -> list[Check]:
                 f"the table carries no per-point error estimate (no {', '.join(missing)}; "
                 "the schema of docs/architecture.md has none); the delta = 0 column against "
                 "the exact (A8) (cylinder.axial_exact) bounds the discretisation error there")
-        rel = np.maximum(np.abs(ds["Fx_error"].values) / np.abs(ds["Fz"].values).max(),
-                         np.abs(ds["Fz_error"].values / ds["Fz"].values))
-        value = float(np.nanmax(rel))
-        return error.verdict(value, value <= 0.01, "<= 0.01", ds.attrs.get("resolution", ""))
+        rel = (np.hypot(ds["Fx_error"].values, ds["Fz_error"].values)
+               / np.hypot(ds["Fx"].values, ds["Fz"].values))
+        worst = np.unravel_index(int(np.nanargmax(rel)), rel.shape)
+        value = float(rel[worst])
+        note = (f"|(Fx_error, Fz_error)| / |F|; worst at {_where(ds, worst)}; "
+                f"{int((rel > 0.01).sum())} of {rel.size} points above 1%")
+        return error.verdict(value, value <= 0.01, "<= 0.01", note)
 
     def contains() -> Check:
         ds = inp.need_table()
@@ -120,6 +121,12 @@ def convergence(inp: Inputs) -> list[Check]:
                               f"{nan} points with NaN r_y (yielded up to R)")
 
     return [certified.evaluate(flags), error.evaluate(estimate), domain.evaluate(contains)]
+
+
+def _where(ds, index: tuple[int, ...]) -> str:
+    """``n = ..., Bi = ..., delta = ...`` of a grid index."""
+    return ", ".join(f"{c} = {float(ds[c].values[j]):.4g}"
+                     for c, j in zip(("n", "Bi", "delta"), index, strict=True))
 
 
 CHECKS = (energy_identity, symmetries, convergence)

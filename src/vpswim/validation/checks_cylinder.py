@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from vpswim.asymptotics.cylinder import A_FZ, BETA_WINDOW, FX_PLASTIC, alpha_n
+from vpswim.asymptotics.swimmer import burrowing_threshold
 from vpswim.cylinder.axial import plug_radius, transverse_linear_response
 from vpswim.validation.check import (
     BI_PLASTIC,
@@ -16,6 +17,7 @@ from vpswim.validation.check import (
     NotChecked,
     plastic_extrapolate,
 )
+from vpswim.waveforms import make_waveform
 
 HALF_PI = 0.5 * math.pi
 #: Window coordinate s = alpha_n Bi^(2/(n+1)) delta below which Fx is taken as linear in delta.
@@ -96,7 +98,7 @@ def newtonian_trend(inp: Inputs) -> list[Check]:
                                       ("Fx", HALF_PI, 4.0, "transverse, delta = pi/2")):
         claim = Claim(f"cylinder.newtonian_trend[{name}]", "cylinder", "(2.7)",
                       f"n = 1, Bi << 1 ({label}): {scale:g} pi/|{name}| ~ log(1/Bi); slope "
-                      "d({scale:g} pi/|F|)/d log(1/Bi) between the two smallest Bi", 1.0)
+                      f"d({scale:g} pi/|{name}|)/d log(1/Bi) between the two smallest Bi", 1.0)
 
         def check(name=name, delta=delta, scale=scale, claim=claim) -> Check:
             if 1.0 not in inp.n_values():
@@ -112,6 +114,29 @@ def newtonian_trend(inp: Inputs) -> list[Check]:
                     f"{scale * math.pi / math.log(1 / Bi[0]) / abs(F[0]):.3f}; the exact axial "
                     f"solution (A8) has slope {ref:.3f} there (log log corrections)")
             return claim.compare(slope, abs=0.3, note=note)
+
+        out.append(claim.evaluate(check))
+    return out
+
+
+def thickening_scaling(inp: Inputs) -> list[Check]:
+    """§2.1.1: for n > 1 the drag vanishes like Bi^(1 - 1/n) as Bi -> 0 (figure 2c)."""
+    out = []
+    for n in inp.n_or_nan(where=lambda n: n > 1.0):
+        claim = Claim(f"cylinder.thickening_scaling[n={n:g}]", "cylinder", "§2.1.1, figure 2c",
+                      "n > 1, Bi << 1: |F_x(pi/2)| ~ Bi^(1 - 1/n); d log|F_x|/d log Bi between "
+                      "the two smallest Bi", 1.0 - 1.0 / n)
+
+        def check(n=n, claim=claim) -> Check:
+            Bi, Fx = inp.column("Fx", n, HALF_PI)
+            if Bi.size < 2 or Bi[1] > BI_VISCOUS:
+                raise NotChecked(f"fewer than two tabulated Bi <= {BI_VISCOUS:g}")
+            slope = float(np.diff(np.log(np.abs(Fx[:2])))[0] / np.diff(np.log(Bi[:2]))[0])
+            axial = [plug_radius(n, b) * b for b in Bi[:2]]
+            ref = float(np.diff(np.log(axial))[0] / np.diff(np.log(Bi[:2]))[0])
+            note = (f"Bi = {Bi[0]:.3g}, {Bi[1]:.3g}; the exact axial drag (A8) has slope "
+                    f"{ref:.3f} there")
+            return claim.compare(slope, abs=0.1, note=note)
 
         out.append(claim.evaluate(check))
     return out
@@ -199,41 +224,48 @@ def window_width(inp: Inputs) -> list[Check]:
     for n in inp.n_or_nan():
         beta = Claim(f"cylinder.window_width[n={n:g}]", "cylinder", "figure 8, (3.18)",
                      f"window width beta: the s = alpha_n Bi^(2/(n+1)) delta at which delta_f "
-                     f"first reaches {BETA_FRACTION:.0%} of its value at s = {S_OUTER:g}, "
-                     "largest Bi", BETA_WINDOW)
+                     f"first reaches {BETA_FRACTION:.0%} of its value at s = {S_OUTER:g} "
+                     "(largest Bi whose delta grid spans the window)", BETA_WINDOW)
         plateau = Claim(f"cylinder.window_plateau[n={n:g}]", "cylinder", "App. A.3",
                         f"outside the window (s = {S_OUTER:g}, delta << 1) the force angle "
                         "delta_f is close to pi/3", math.pi / 3.0)
 
-        def profile(n=n) -> tuple[np.ndarray, np.ndarray, float]:
+        def profile(n=n) -> tuple[np.ndarray, np.ndarray, float, float]:
+            """(s, delta_f, delta_f at S_OUTER, Bi) at the largest Bi whose delta grid spans
+            s in [0.5, S_OUTER] with delta <= 0.2 at S_OUTER."""
             ds = inp.need_table()
             i = inp.n_index(n)
-            Bi = float(ds["Bi"].values[-1])
             delta = np.asarray(ds["delta"].values, float)
             on = (delta > 0) & (delta < HALF_PI - 1e-9)
-            s = _s(n, Bi, delta[on])
-            f = np.arctan(ds["Fx"].values[i, -1, on] / ds["Fz"].values[i, -1, on])
-            if Bi < BI_PLASTIC or s[0] > 0.5 or s[-1] < S_OUTER or delta[on][s >= S_OUTER][0] > 0.2:
-                raise NotChecked(f"at the largest Bi = {Bi:.4g} the delta grid does not span "
-                                 f"s in [0.5, {S_OUTER:g}] with delta <= 0.2 there")
-            outer = float(np.interp(math.log(S_OUTER), np.log(s), f))
-            return s, f, outer
+            for j in range(ds["Bi"].size - 1, -1, -1):
+                Bi = float(ds["Bi"].values[j])
+                s = _s(n, Bi, delta[on])
+                if Bi < BI_PLASTIC:
+                    break
+                if s[0] <= 0.5 and s[-1] >= S_OUTER and delta[on][s >= S_OUTER][0] <= 0.2:
+                    f = np.arctan(ds["Fx"].values[i, j, on] / ds["Fz"].values[i, j, on])
+                    return s, f, float(np.interp(math.log(S_OUTER), np.log(s), f)), Bi
+            raise NotChecked(f"no tabulated Bi >= {BI_PLASTIC:g} whose delta grid spans s in "
+                             f"[0.5, {S_OUTER:g}] with delta <= 0.2")
 
         def width(n=n, beta=beta) -> Check:
-            s, f, outer = profile(n)
+            s, f, outer, Bi = profile(n)
             k = int(np.nonzero(f >= BETA_FRACTION * outer)[0][0])
             if k == 0:
                 raise NotChecked(f"delta_f at the smallest delta (s = {s[0]:.3g}) already "
                                  f"exceeds {BETA_FRACTION:.0%} of its outer value")
             t = (BETA_FRACTION * outer - f[k - 1]) / (f[k] - f[k - 1])
             value = math.exp((1 - t) * math.log(s[k - 1]) + t * math.log(s[k]))
-            note = (f"delta_f(s = {S_OUTER:g}) = {outer:.4f}; interpolated linearly in log s "
-                    f"between tabulated deltas; tolerance a factor 2 (the paper: 'roughly')")
+            a_star = burrowing_threshold(make_waveform("sine", 0.1), beta=value)
+            note = (f"Bi = {Bi:.4g}; delta_f(s = {S_OUTER:g}) = {outer:.4f}; linear in log s "
+                    f"between tabulated deltas; tolerance a factor 2 (the paper: 'roughly'); "
+                    f"with this beta (3.18) gives a* = {a_star:.4f} for the sinusoid")
             return beta.verdict(value, BETA_WINDOW / 2 <= value <= 2 * BETA_WINDOW,
                                 "factor 2", note)
 
         def level(n=n, plateau=plateau) -> Check:
-            return plateau.compare(profile(n)[2], rel=0.1, note="atan(F_x/F_z), largest Bi")
+            _, _, outer, Bi = profile(n)
+            return plateau.compare(outer, rel=0.1, note=f"atan(F_x/F_z) at Bi = {Bi:.4g}")
 
         out += [beta.evaluate(width), plateau.evaluate(level)]
     return out
@@ -296,5 +328,5 @@ def _bis(Bi: np.ndarray) -> str:
     return ", ".join(f"{b:.4g}" for b in Bi[Bi >= BI_PLASTIC][-3:])
 
 
-CHECKS = (axial_exact, powerlaw_axial, newtonian_trend, plastic_transverse, window_slope,
-          window_width, plastic_axial_slope, tanner)
+CHECKS = (axial_exact, powerlaw_axial, newtonian_trend, thickening_scaling, plastic_transverse,
+          window_slope, window_width, plastic_axial_slope, tanner)
