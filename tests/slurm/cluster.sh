@@ -82,7 +82,11 @@ CONF
 
 start_munge() {
     alive munged && return 0
-    [[ -s /etc/munge/munge.key ]] || { log "no /etc/munge/munge.key"; exit 1; }
+    if [[ ! -s /etc/munge/munge.key ]]; then # the package's postinst normally creates it
+        mungekey --create --keyfile=/etc/munge/munge.key
+        chown munge:munge /etc/munge/munge.key
+        chmod 0400 /etc/munge/munge.key
+    fi
     mkdir -p /run/munge /var/log/munge /var/lib/munge
     chown munge:munge /run/munge /var/log/munge /var/lib/munge
     chmod 0755 /run/munge
@@ -136,7 +140,20 @@ stop_pid() { # stop_pid NAME: SIGTERM the recorded PID, then SIGKILL after 10 s
     rm -f "$pidfile"
 }
 
+cancel_jobs() { # cancel this cluster's jobs and wait until their processes are gone
+    alive slurmctld || return 0
+    local ids
+    ids=$(squeue -h -o %A 2>/dev/null || true)
+    [[ -n "$ids" ]] && scancel $ids 2>/dev/null || true
+    for _ in $(seq 100); do
+        [[ -z "$(squeue -h -o %A 2>/dev/null)" ]] && ! pgrep -x slurmstepd >/dev/null && return 0
+        sleep 0.2
+    done
+    log "jobs still running after scancel: $(squeue -h -o '%A %T' | tr '\n' ' ')"
+}
+
 down() {
+    cancel_jobs
     for name in "${DAEMONS[@]}"; do stop_pid "$name"; done
     if [[ -L "$SLURM_CONF" && "$(readlink "$SLURM_CONF")" == "$STATE/slurm.conf" ]]; then
         rm -f "$SLURM_CONF"

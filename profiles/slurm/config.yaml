@@ -1,0 +1,63 @@
+# Run the workflow on a SLURM cluster with snakemake-executor-plugin-slurm:
+#
+#   pip install 'snakemake-executor-plugin-slurm==2.8.0'      # or: pip install -e '.[slurm]'
+#   snakemake --profile profiles/slurm                         # from the repository root (login node)
+#   snakemake --profile profiles/slurm --configfile config/coarse.yaml   # a quick smoke run
+#
+# Snakemake itself stays on the login node: it submits the solves, runs the cheap rules
+# (gather, sweep, figure: `localrules:` in the Snakefile) and polls SLURM with squeue.
+# docs/cluster.md explains every choice below and how the resources were sized.
+executor: slurm
+jobs: 100                  # SLURM jobs queued or running at once
+scheduler: greedy          # the ilp scheduler takes minutes on thousands of solve jobs
+printshellcmds: true
+show-failed-logs: true
+keep-going: true           # a failed point does not stop the other solves; gather names it
+latency-wait: 60           # seconds to wait for outputs to appear on a shared file system
+# Same rerun policy as profiles/default: a killed run resumes without re-solving finished
+# points; editing a script's comment does not re-solve the table.
+rerun-triggers: [mtime, params, input]
+rerun-incomplete: true
+# A job that hit its time limit is resubmitted once with twice the runtime (`attempt` below).
+retries: 1
+
+# Status polling. squeue rather than sacct: it works without SLURM accounting (slurmdbd);
+# sacct on such a cluster polls forever and ignores SIGTERM. The plugin still switches to
+# sacct if the cluster's MinJobAge (how long squeue shows finished jobs; default 300 s) is
+# below 3 x the first check's delay, so keep init seconds at MinJobAge / 3 or less.
+slurm-status-command: squeue
+slurm-init-seconds-before-status-checks: 2
+
+# Batching: every solve job is one (n, Bi, delta) point of a few seconds (coarse: 0.2-1.6 s,
+# default: 1-8 s, paper: ~1 min). Alone each would cost a ~5 s SLURM job, so the solves
+# form one group and every SLURM job runs `group-components` of them one after the other
+# (the plugin runs a group's jobs serially, each as one `srun` job step): about 3-4 min
+# per SLURM job at the default resolution. Each point keeps its own cached file.
+groups:
+  solve: solve_batch
+group-components:
+  solve_batch: 24
+# The group's width: with cores 1 a group job asks for 1 CPU and the sum of its members'
+# runtimes; more would leave CPUs idle, as the members run serially. (On a cluster,
+# `cores` limits only the width of group jobs; the local rules run on the login node.)
+cores: 1
+
+# Resources, sized from the solve rule's benchmark files
+# (results/benchmarks/solve/**/*.tsv: columns s and max_rss); see docs/cluster.md.
+# runtime is in minutes, mem_mb in MB; the defaults cover every rule not listed.
+default-resources:
+  runtime: 15
+  mem_mb: 2000
+  cpus_per_task: 1
+  # Site knobs. Uncomment and set for your cluster (or keep a copy of this profile):
+  # slurm_partition: compute   # the partition; unset: the cluster's default partition
+  # slurm_account: myproject   # the account to charge; unset: the plugin guesses one
+set-resources:
+  solve:                   # per point: default 1-8 s and 160 MB, paper ~1 min
+    runtime: "3 * attempt"
+    mem_mb: 1500
+    cpus_per_task: 1
+  fields:                  # figure 9's full-field solves at n = 1, Bi = 1024
+    runtime: "30 * attempt"
+    mem_mb: 2000
+    cpus_per_task: 1

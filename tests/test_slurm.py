@@ -1,0 +1,170 @@
+"""The coarse workflow through a real single-node SLURM cluster (``SLURM_TEST=1``).
+
+``tests/slurm/cluster.sh up`` installs munge and SLURM from Debian if missing and starts
+munged, slurmctld and slurmd on loopback; the workflow then runs with
+``--profile profiles/slurm`` to all figures. The jobs must have gone through SLURM (their
+job ids in Snakemake's log, completed in ``scontrol``, every solve inside a batched SLURM
+job, the local rules not submitted), and the force table must equal the one of a local
+run of the same config to rounding. ``cluster.sh down`` stops every daemon afterwards.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+wc = pytest.importorskip("vpswim.workflow_config")
+
+ROOT = Path(__file__).resolve().parents[1]
+CLUSTER = ROOT / "tests" / "slurm" / "cluster.sh"
+PROFILE = yaml.safe_load((ROOT / "profiles" / "slurm" / "config.yaml").read_text())
+COARSE = "config/coarse.yaml"
+#: The plugin version this profile was written and tested against.
+PLUGIN = "snakemake-executor-plugin-slurm==2.8.0"
+#: Wall-clock limit of one Snakemake run (seconds), enforced with `timeout -k`.
+RUN_LIMIT = 540
+#: Rules that must run on the submit host (`localrules:` in the Snakefile).
+LOCAL_RULES = {"gather", "sweep", "figure", "all"}
+#: Table variables that are results of the solves (not wall times).
+RESULTS = ("Fx", "Fz", "D", "energy_gap", "converged", "iterations", "r_yield", "R_outer")
+
+pytestmark = [
+    pytest.mark.slurm,
+    pytest.mark.skipif(os.environ.get("SLURM_TEST") != "1", reason="set SLURM_TEST=1"),
+]
+
+
+def _run(cmd: list[str], cwd: Path, limit: float) -> subprocess.CompletedProcess:
+    """Run `cmd` under `timeout -k` (SIGTERM at `limit`, SIGKILL 15 s later)."""
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    return subprocess.run(["timeout", "-k", "15", str(int(limit)), *cmd], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=limit + 30)
+
+
+def _snakemake(cwd: Path, *args: str) -> subprocess.CompletedProcess:
+    return _run([sys.executable, "-m", "snakemake", *args], cwd, RUN_LIMIT)
+
+
+def _copy_workflow(dest: Path) -> Path:
+    dest.mkdir(parents=True)
+    ignore = shutil.ignore_patterns("__pycache__")
+    for name in ("workflow", "config", "profiles"):
+        shutil.copytree(ROOT / name, dest / name, ignore=ignore)
+    for name in ("Snakefile", "config.yaml"):
+        shutil.copy2(ROOT / name, dest / name)
+    return dest
+
+
+def _failed(proc: subprocess.CompletedProcess) -> str:
+    return f"exit {proc.returncode}\n--- stdout\n{proc.stdout[-3000:]}\n--- stderr\n" \
+           f"{proc.stderr[-6000:]}"
+
+
+@pytest.fixture(scope="module")
+def cluster(tmp_path_factory):
+    """A running single-node cluster; every daemon stopped by PID afterwards."""
+    if importlib.util.find_spec("snakemake_executor_plugin_slurm") is None:
+        subprocess.run([sys.executable, "-m", "pip", "install", "-q", PLUGIN], check=True,
+                       timeout=300)
+    env = {**os.environ, "VPSWIM_SLURM_DIR": str(tmp_path_factory.mktemp("slurm-state"))}
+    try:
+        up = subprocess.run(["bash", str(CLUSTER), "up"], env=env, capture_output=True,
+                            text=True, timeout=400)
+        assert up.returncode == 0, _failed(up)
+        yield env
+    finally:
+        down = subprocess.run(["bash", str(CLUSTER), "down"], env=env, capture_output=True,
+                              text=True, timeout=120)
+        assert down.returncode == 0, _failed(down)
+
+
+@pytest.fixture(scope="module")
+def slurm_run(cluster, tmp_path_factory):
+    """The coarse workflow to all figures through the slurm executor."""
+    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "slurm")
+    proc = _snakemake(workdir, "--profile", "profiles/slurm", "--configfile", COARSE,
+                      "--slurm-keep-successful-logs")
+    assert proc.returncode == 0, _failed(proc)
+    return workdir, proc.stdout + proc.stderr
+
+
+@pytest.fixture(scope="module")
+def local_table(tmp_path_factory) -> Path:
+    """results/table.nc of a local run of the same config (the default profile, -j2)."""
+    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "local")
+    proc = _snakemake(workdir, "--configfile", COARSE, "results/table.nc")
+    assert proc.returncode == 0, _failed(proc)
+    return workdir / "results" / "table.nc"
+
+
+def _submitted(log: str) -> dict[str, str]:
+    """SLURM job id -> the plugin's log path, from 'submitted with SLURM jobid' lines."""
+    pattern = r"has been submitted with SLURM jobid (\d+) \(log: (\S+)\)"
+    return dict(re.findall(pattern, log))
+
+
+def _job_kind(slurm_log: Path) -> str:
+    """'group_<group>_<rule>' or 'rule_<rule>': the plugin's folder under slurm_logs/."""
+    parts = slurm_log.parts
+    return parts[parts.index("slurm_logs") + 1]
+
+
+def _points_in(slurm_log: Path) -> set[str]:
+    """The solve jobs one SLURM job ran: the `--target-jobs` of its Snakemake command."""
+    command = next(line for line in slurm_log.read_text().splitlines()
+                   if line.strip().startswith("Command:"))
+    return set(re.findall(r"\bsolve:(\S+)", command))
+
+
+def test_all_figures_built_through_slurm(slurm_run):
+    workdir, log = slurm_run
+    config = wc.check_config(yaml.safe_load((workdir / COARSE).read_text()))
+    for target in wc.figure_targets(config):
+        assert (workdir / target).stat().st_size > 0, target
+    jobs = _submitted(log)
+    assert jobs, "no job was submitted to SLURM"
+    for job_id in jobs:
+        show = subprocess.run(["scontrol", "show", "job", job_id], capture_output=True,
+                              text=True, check=True).stdout
+        assert "JobState=COMPLETED" in show, show
+    assert subprocess.run(["squeue", "-h"], capture_output=True, text=True,
+                          check=True).stdout.strip() == "", "jobs left in the queue"
+
+
+def test_solves_batched_into_few_slurm_jobs(slurm_run):
+    workdir, log = slurm_run
+    config = wc.check_config(yaml.safe_load((workdir / COARSE).read_text()))
+    n_points = len(wc.points(config))
+    logs = [Path(p.replace("%j", j)) for j, p in _submitted(log).items()]
+    groups = [p for p in logs if _job_kind(p) == "group_solve_batch_solve"]
+    per_job = [_points_in(p) for p in groups]
+    # Every point was solved inside SLURM, once, in batches of at most group-components.
+    solved = set().union(*per_job)
+    assert len(solved) == sum(map(len, per_job)) == n_points
+    size = PROFILE["group-components"]["solve_batch"]
+    assert max(map(len, per_job)) <= size
+    assert len(groups) == -(-n_points // size)
+    # The cheap rules ran on the submit host: no SLURM job of theirs.
+    submitted_rules = {_job_kind(p).removeprefix("rule_") for p in logs if p not in groups}
+    assert not submitted_rules & LOCAL_RULES, submitted_rules
+
+
+def test_table_equals_local_run(slurm_run, local_table):
+    workdir, _ = slurm_run
+    with xr.open_dataset(workdir / "results" / "table.nc") as remote, \
+         xr.open_dataset(local_table) as local:
+        for name in ("n", "Bi", "delta", "theta"):
+            np.testing.assert_array_equal(remote[name], local[name], err_msg=name)
+        for name in RESULTS:
+            np.testing.assert_allclose(remote[name], local[name], rtol=1e-9, atol=1e-12,
+                                       err_msg=name)
