@@ -135,29 +135,38 @@ def _mean_force(ax: Axes, table: xr.Dataset, mean_F: xr.DataArray) -> None:
 
 
 def _scaled_components(ax: Axes, table: xr.Dataset) -> None:
-    """Panel (d): |F_x|/sin(delta) (solid), |F_z|/cos(delta) (dashed) for n = 1/2, Bi = 4^-j."""
+    """Panel (d): |F_x|/sin(delta) (solid), |F_z|/cos(delta) (dashed) for n = 1/2, Bi = 4^-j.
+
+    The curves and the end values (2.8) and Tanner's are labelled in place (no legend box
+    over the data); the Bi colours are those of the dots in (c).
+    """
     delta = table["delta"].values
+    curves = {}
     with np.errstate(divide="ignore", invalid="ignore"):
         for j, color in zip(J_LOW, _low_bi_colors(), strict=True):
             cut = table_slice(table, 0.5, 4.0**-j)
             if cut is None:
                 continue
-            fx = np.abs(cut["Fx"].values) / np.sin(delta)
-            fz = np.abs(cut["Fz"].values) / np.cos(delta)
-            ax.plot(delta[delta > 0], fx[delta > 0], color=color)
-            ax.plot(delta[delta < np.pi / 2], fz[delta < np.pi / 2], color=color, ls="--")
-    ax.plot(0.0, abs(powerlaw_axial_force(0.5)), "k*", ms=8, clip_on=False, zorder=4,
-            label=r"(2.8), $|F_z|$")
-    ax.plot(np.pi / 2, FX_TANNER, "k^", ms=5, clip_on=False, zorder=4,
-            label=r"Tanner, $|F_x|$")
-    ax.plot([], [], "k-", label=r"$|F_x|/\sin\delta$")
-    ax.plot([], [], "k--", label=r"$|F_z|/\cos\delta$")
+            curves[r"$|F_x|/\sin\delta$"] = delta > 0, np.abs(cut["Fx"].values) / np.sin(delta)
+            curves[r"$|F_z|/\cos\delta$"] = (delta < np.pi / 2,
+                                             np.abs(cut["Fz"].values) / np.cos(delta))
+            for ls, (keep, y) in zip(("-", "--"), curves.values(), strict=True):
+                ax.plot(delta[keep], y[keep], color=color, ls=ls)
+    for label, (keep, y) in curves.items():  # at the last (smallest) Bi, mid-way in delta
+        k = np.flatnonzero(keep)[np.argmin(np.abs(delta[keep] - np.pi / 4))]
+        ax.annotate(label, (delta[k], y[k]), xytext=(0, 3), textcoords="offset points",
+                    ha="center", va="bottom")
+    F_28 = abs(powerlaw_axial_force(0.5))
+    ax.plot(0.0, F_28, "k*", ms=8, clip_on=False, zorder=4)
+    ax.annotate("(2.8)", (0.0, F_28), xytext=(5, 5), textcoords="offset points", va="bottom")
+    ax.plot(np.pi / 2, FX_TANNER, "k^", ms=5, clip_on=False, zorder=4)
+    ax.annotate("Tanner", (np.pi / 2, FX_TANNER), xytext=(-6, 0), textcoords="offset points",
+                ha="right", va="center")
+    ax.text(0.97, 0.97, style.n_label(0.5), transform=ax.transAxes, ha="right", va="top")
     ax.set_xlim(0.0, np.pi / 2)
     ax.set_xticks(*style.angle_ticks(2))
     ax.set_xlabel(r"$\delta$")
     ax.set_ylabel(r"$|F_x|/\sin\delta,\ |F_z|/\cos\delta$")
-    ax.legend(ncols=2, loc="center", handlelength=1.5, columnspacing=0.8, frameon=True,
-              framealpha=0.85, edgecolor="none", title=style.n_label(0.5))
     style.panel_label(ax, "d")
 
 

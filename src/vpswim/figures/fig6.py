@@ -33,6 +33,8 @@ INPUTS: tuple[str, ...] = ("table",)
 DEFAULTS: dict = {"B_s": (0.1, 1.0, 100.0), "a": (0.05, 0.1, 0.15), "n": 1.0,
                   "lambda_over_R": 40.0, "B_s_out_of_plane": 1.0}
 YIELD_COLOR = "0.55"
+#: Tallest figure (inches): the page height of JFM less a caption.
+MAX_HEIGHT = 7.5
 #: Gap (in wavelengths) between the in-plane and the out-of-plane drawings.
 GAP = 0.03
 
@@ -58,8 +60,11 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
               if B_s >= options["B_s_out_of_plane"]]
     reach = float(max(spread, default=0.0))
     offset = float(np.nanmax(in_plane)) + reach + GAP
+    y_range = (float(np.nanmin(in_plane)) - GAP, offset + reach + 3 * GAP)
+    panel = (style.TEXT_WIDTH - 1.25) / len(options["B_s"])  # inches per unit Z/lambda
+    height = 0.55 + len(options["a"]) * (panel * (y_range[1] - y_range[0]) + 0.05)
     with style.rc():
-        fig = style.new_figure(3.7)
+        fig = style.new_figure(min(height, MAX_HEIGHT), layout="compressed")
         axes = fig.subplots(len(options["a"]), len(options["B_s"]), sharex=True,
                             sharey=True, squeeze=False)
         for (i, a), (j, B_s) in itertools.product(enumerate(options["a"]),
@@ -79,7 +84,7 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
             if i == len(options["a"]) - 1:
                 ax.set_xlabel(r"$Z/\lambda$")
         axes[0, 0].set_xlim(-0.5, 0.5)
-        axes[0, 0].set_ylim(float(np.nanmin(in_plane)) - GAP, offset + reach + 3 * GAP)
+        axes[0, 0].set_ylim(*y_range)
     return fig
 
 

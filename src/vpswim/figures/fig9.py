@@ -13,6 +13,7 @@ table, (3.6)), f_z = A (pi/2 - delta) (3.7) and stars at the exact axial drag 2 
 
 from __future__ import annotations
 
+import string
 from collections.abc import Mapping, Sequence
 
 import matplotlib as mpl
@@ -38,6 +39,9 @@ DEFAULTS: dict = {"extent": None}
 GAMMADOT_DECADES = 3.0
 #: Contour levels of the axial speed w.
 W_LEVELS = np.linspace(0.1, 0.9, 9)
+#: Streamlines of (u, v) and the direction of motion (blue); contours of w (green).
+STREAMLINE_COLOR = "#1f5fa8"
+W_CONTOUR_COLOR = "#2e8b3a"
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
@@ -63,7 +67,7 @@ def _field_panels(sub: SubFigure, fields: Sequence[xr.Dataset], extent: float) -
     for k, (ax, field) in enumerate(zip(axes, fields, strict=True)):
         mesh = _field_panel(ax, field, norm, extent)
         ax.set_title(rf"$2\delta/\pi = {2 * float(field.attrs['delta']) / np.pi:.3g}$")
-        style.panel_label(ax, "abcdefgh"[k] if k < 8 else str(k + 1))
+        style.panel_label(ax, string.ascii_lowercase[k])
         ax.set_xlabel(r"$x$")
     axes[0].set_ylabel(r"$y$")
     bar = sub.colorbar(mesh, ax=list(axes), label=r"$\dot\gamma$", fraction=0.03, pad=0.02,
@@ -77,16 +81,16 @@ def _field_panel(ax: Axes, field: xr.Dataset, norm: LogNorm, extent: float):
     R, T = np.meshgrid(r, theta, indexing="ij")
     X, Y = R * np.cos(T), R * np.sin(T)
     gammadot = field["gammadot"].transpose("r", "theta").values
-    cmap = mpl.colormaps["Greys"].with_extremes(under="w")
-    mesh = None
+    cmap = mpl.colormaps["Greys"].with_extremes(under="w", bad="w")
+    rate = np.ma.masked_where(~(gammadot > 0), gammadot)  # rigid plugs: white
     for sign in (1.0, -1.0):
-        mesh = ax.pcolormesh(X, sign * Y, np.where(gammadot > 0, gammadot, np.nan), norm=norm,
-                             cmap=cmap, shading="gouraud", rasterized=True)
+        mesh = ax.pcolormesh(X, sign * Y, rate, norm=norm, cmap=cmap, shading="gouraud",
+                             rasterized=True)
     xs, ys, ux, uy = _cartesian_velocity(field, extent)
-    ax.streamplot(xs, ys, ux, uy, color="#1f5fa8", linewidth=0.5, density=0.6, arrowsize=0.5,
+    ax.streamplot(xs, ys, ux, uy, color=STREAMLINE_COLOR, linewidth=0.5, density=0.6, arrowsize=0.5,
                   broken_streamlines=False)
     ax.contour(X, -Y, field["w"].transpose("r", "theta").values, levels=W_LEVELS,
-               colors="#2e8b3a", linewidths=0.5)
+               colors=W_CONTOUR_COLOR, linewidths=0.5)
     if "r_yield" in field:
         theta_y, ry = _yield_radius(field)
         for sign in (1.0, -1.0):
@@ -94,7 +98,7 @@ def _field_panel(ax: Axes, field: xr.Dataset, norm: LogNorm, extent: float):
     ax.add_patch(Circle((0, 0), 1.0, fc="0.85", ec="k", lw=0.6, zorder=3))
     delta = float(field.attrs["delta"])
     ax.annotate("", xy=(0.75 * np.sin(delta), 0.75 * np.cos(delta)), xytext=(0, 0),
-                arrowprops={"arrowstyle": "-|>", "color": "#1f5fa8", "lw": 1.0}, zorder=4)
+                arrowprops={"arrowstyle": "-|>", "color": STREAMLINE_COLOR, "lw": 1.0}, zorder=4)
     ax.set_aspect("equal")
     ax.set_xlim(-extent, extent)
     ax.set_ylim(-extent, extent)
@@ -108,7 +112,7 @@ def _cartesian_velocity(field: xr.Dataset, extent: float, size: int = 60):
     ys = np.linspace(0.0, extent, size // 2)
     Xc, Yc = np.meshgrid(xs, ys)
     Rc, Tc = np.hypot(Xc, Yc), np.arctan2(Yc, Xc)
-    points = np.stack([np.clip(Rc, r[0], r[-1]), Tc], axis=-1)
+    points = np.stack([np.clip(Rc, r[0], r[-1]), np.clip(Tc, theta[0], theta[-1])], axis=-1)
     ur, ut = (RegularGridInterpolator((r, theta), field[k].transpose("r", "theta").values)(points)
               for k in ("u", "v"))
     ux = np.where(Rc > r[-1], 0.0, ur * np.cos(Tc) - ut * np.sin(Tc))

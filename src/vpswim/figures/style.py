@@ -70,9 +70,12 @@ def rc() -> Iterator[None]:
         yield
 
 
-def new_figure(height: float, width: float = TEXT_WIDTH) -> Figure:
-    """A figure of the given size (inches) with constrained layout, outside pyplot."""
-    return Figure(figsize=(width, height), layout="constrained")
+def new_figure(height: float, width: float = TEXT_WIDTH, layout: str = "constrained") -> Figure:
+    """A figure of the given size (inches), outside pyplot.
+
+    ``layout="compressed"`` closes the gaps around equal-aspect panels (figures 6, 9).
+    """
+    return Figure(figsize=(width, height), layout=layout)
 
 
 def bs_color(B_s: float) -> tuple[float, float, float, float]:
