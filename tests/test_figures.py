@@ -133,6 +133,15 @@ def test_options_override_defaults(data):
     assert fig.axes[0].get_xlim() == (0.0, 0.2)
 
 
+def test_untabulated_bi_are_skipped():
+    # Bi = 3^k is nowhere near 2^(j+n): figure 8 keeps only its theory lines, no data.
+    table = synthetic_table(Bi_values=3.0 ** np.arange(-1, 2))
+    fig = FIGURES[8].make({"table": table})
+    (ax,) = fig.axes
+    assert len(ax.get_lines()) == 2  # atan(s/2) and the window edge s = 5
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [r"$\tan^{-1}(s/2)$"]
+
+
 def test_sweeps_are_selected_by_attribute_not_key(data):
     (saw,) = find_sweeps(data, "sawtooth", "test")
     assert saw is data["sweep_sawtooth"]

@@ -56,8 +56,8 @@ def window_curves(ax: Axes, table: xr.Dataset, n: float, quantity, *, x: str = "
     """Plot ``quantity(cut, n)`` for each Bi = 2^(j+n) of :data:`J_LARGE` at index ``n``.
 
     ``x`` is ``"s"`` (alpha_n Bi^(2/(n+1)) delta, figure 8) or ``"root"`` (sqrt(2 delta/pi),
-    figure 9). Lines take the colour of n, lighter for smaller Bi; with ``label``, a line
-    without data carries the legend entry of n. Returns the positive abscissae plotted.
+    figure 9). Lines take the colour of n, lighter for smaller Bi; with ``label``, an empty
+    line carries the legend entry of n (if any Bi was found). Returns the abscissae > 0.
     """
     plotted: list[float] = []
     for k, j in enumerate(J_LARGE):
@@ -73,6 +73,6 @@ def window_curves(ax: Axes, table: xr.Dataset, n: float, quantity, *, x: str = "
         ax.plot(xs[keep], np.asarray(quantity(cut, n))[keep],
                 color=style.shade(style.n_color(n), (k + 1) / len(J_LARGE)), **kwargs)
         plotted += list(xs[xs > 0])
-    if label:
+    if label and plotted:
         ax.plot([], [], color=style.n_color(n), label=style.n_label(n), **kwargs)
     return plotted
