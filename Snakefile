@@ -1,0 +1,56 @@
+"""Rebuild figures 2-9 of Hewitt & Balmforth (2022) from config.yaml: ``snakemake -j2``.
+
+config -> solve (one job per (n, Bi, delta) point) -> gather (results/table.nc)
+       -> sweep (results/sweeps/<name>.nc), fields (results/fields/<name>.nc)
+       -> figure (results/figures/fig<N>.pdf, .png)
+
+Another config replaces config.yaml entirely: ``snakemake -j2 --configfile config/coarse.yaml``.
+"""
+
+import re
+from pathlib import Path
+
+from snakemake.utils import min_version, validate
+
+from vpswim import workflow_config as wc
+from vpswim.figures import FIGURES
+
+min_version("8.0")
+
+
+if not workflow.overwrite_configfiles:
+
+    configfile: "config.yaml"
+
+
+SCHEMA = "workflow/schemas/config.schema.yaml"
+# One-line error naming the bad key and its range, before any job runs; then the same
+# schema through Snakemake (which also fills in the defaults).
+wc.check_config(config, Path(workflow.basedir, SCHEMA))
+validate(config, SCHEMA)
+
+POINTS = wc.points(config)
+FIELDS = wc.field_cases(config)
+FIGURE_DATA = {k: wc.figure_data(config, FIGURES[k].INPUTS) for k in config["figures"]}
+
+# The final targets. A rule file included below may append its own (the validation report
+# results/validation.md, say) before `rule all` reads this list.
+TARGETS = wc.figure_targets(config)
+
+
+wildcard_constraints:
+    n=r"[0-9.e+-]+",
+    Bi=r"[0-9.e+-]+",
+    delta=r"[0-9.e+-]+",
+    N=r"[2-9]",
+
+
+include: "workflow/rules/table.smk"
+include: "workflow/rules/swimmer.smk"
+include: "workflow/rules/figures.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        TARGETS,

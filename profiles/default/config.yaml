@@ -1,0 +1,15 @@
+# Picked up automatically by `snakemake` run from the repository root.
+cores: 2
+scheduler: greedy          # ilp takes minutes on thousands of solve jobs
+printshellcmds: true
+keep-going: false
+show-failed-logs: true
+# Rerun a job when its inputs are newer, its params (the config values it uses) change or
+# its set of inputs changes. Not on "code": editing a script's comment must not re-solve
+# thousands of points. After changing the solver itself, rerun with `--forcerun solve`.
+rerun-triggers: [mtime, params, input]
+# A run killed at any moment (SIGKILL, power loss) resumes with plain `snakemake -j2`:
+# every output is written to a temporary file and renamed, so no half-written file exists;
+# a killed job is rerun; Snakemake's directory lock, which a kill leaves behind, is off.
+rerun-incomplete: true
+nolock: true

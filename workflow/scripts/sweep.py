@@ -1,0 +1,27 @@
+"""Rule sweep: one swimmer sweep of the config -> results/sweeps/<name>.nc."""
+
+import logging
+from typing import TYPE_CHECKING
+
+from vpswim.forcelaw import NewtonianLaw
+from vpswim.io import provenance, write_netcdf_atomic
+from vpswim.swimmer import sweep
+from vpswim.table import ForceTable
+
+if TYPE_CHECKING:
+    from snakemake.iocontainers import snakemake
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
+                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+spec = snakemake.params.sweep
+if spec["force_law"] == "newtonian":
+    law, label = NewtonianLaw(), "newtonian"
+else:
+    law, label = ForceTable.from_netcdf(snakemake.input[0]), str(snakemake.input[0])
+logging.info("sweep %s: %d n x %d B_s x %d a, force law %s", snakemake.wildcards.name,
+             len(spec["n"]), len(spec["B_s"]), len(spec["a"]), label)
+ds = sweep(spec["waveform"], spec["a"], spec["n"], spec["B_s"], law,
+           waveform_params=spec["waveform_params"], force_law=label, progress=False)
+ds.attrs = {**provenance(spec), **ds.attrs}
+logging.info("unconverged (n, B_s, a) points: %d", int((ds["converged"] == 0).sum()))
+write_netcdf_atomic(ds, snakemake.output[0])
