@@ -162,7 +162,8 @@ def _scaled_components(ax: Axes, table: xr.Dataset) -> None:
     ax.plot(np.pi / 2, FX_TANNER, "k^", ms=5, clip_on=False, zorder=4)
     ax.annotate("Tanner", (np.pi / 2, FX_TANNER), xytext=(-6, 0), textcoords="offset points",
                 ha="right", va="center")
-    ax.text(0.97, 0.97, style.n_label(0.5), transform=ax.transAxes, ha="right", va="top")
+    ax.set_title(style.n_label(0.5))
+    ax.margins(y=0.12)  # room for the in-place labels
     ax.set_xlim(0.0, np.pi / 2)
     ax.set_xticks(*style.angle_ticks(2))
     ax.set_xlabel(r"$\delta$")
