@@ -146,10 +146,11 @@ def _forces(ax: Axes, table: xr.Dataset) -> None:
             window_curves(ax, table, n, lambda cut, n, part=part: np.abs(cut[part]) / cut["Bi"],
                           x="root", label=False, ls=ls)
     delta, f_x = plastic_fx(table)
-    root = np.sqrt(2.0 * delta / np.pi)
-    ax.plot(root, f_x, color=style.THEORY_COLOR, ls="--", lw=2.0, label=r"$f_x$", zorder=3)
-    ax.plot(root, A_FZ * (np.pi / 2 - delta), color=style.THEORY_COLOR, ls="--", lw=2.0,
-            label=r"$f_z = A(\pi/2-\delta)$", zorder=3)
+    ax.plot(np.sqrt(2.0 * delta / np.pi), f_x, color=style.THEORY_COLOR, ls="--", lw=2.0,
+            label=r"$f_x$" if f_x.size else None, zorder=3)
+    delta = np.linspace(0.0, np.pi / 2, 101)
+    ax.plot(np.sqrt(2.0 * delta / np.pi), A_FZ * (np.pi / 2 - delta), color=style.THEORY_COLOR,
+            ls="--", lw=2.0, label=r"$f_z = A(\pi/2-\delta)$", zorder=3)
     ax.plot([0.0, 1.0], [2.0 * np.pi, FX_PLASTIC], "k*", ms=8, clip_on=False, zorder=5)
     ax.set_xlim(0.0, 1.0)
     ax.set_ylim(bottom=0.0)
