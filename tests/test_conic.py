@@ -115,3 +115,20 @@ def test_presets_and_radii() -> None:
     assert 4096 * math.log(conic.radii(4096, 4.0, 0.01)[1]) == pytest.approx(0.01, rel=1e-2)
     assert np.all(np.diff(r, 2) > 0)
     assert np.allclose(conic.radii(64, 4.0, 0.01)[::2], r)
+
+
+@pytest.mark.parametrize(("n", "Bi", "delta"), [(1.0, 10.0, math.pi / 4), (2.0, 3.0, 0.5)])
+def test_agrees_with_alg2(n: float, Bi: float, delta: float) -> None:
+    """conic and alg2 agree within 0.2% in Fx and Fz.
+
+    The discretisations differ (finite differences on a staggered polar grid with
+    Richardson extrapolation here, Hermite elements x Fourier modes there), so each
+    runs where it is close to converged at these moderate Bi: conic at its
+    ``default`` preset, alg2 at ``coarse`` (within 0.02% of its ``default`` here).
+    """
+    pytest.importorskip("vpswim.cylinder.alg2")
+    mine = solve_cylinder(n, Bi, delta, method="conic", resolution="default")
+    ref = solve_cylinder(n, Bi, delta, method="alg2", resolution="coarse")
+    assert mine.converged and ref.converged
+    assert mine.Fx == pytest.approx(ref.Fx, rel=2e-3)
+    assert mine.Fz == pytest.approx(ref.Fz, rel=2e-3)

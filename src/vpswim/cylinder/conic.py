@@ -39,10 +39,11 @@ WALL_FRACTION = 0.15
 #: forces within 0.02% of it at 48 and 96 cells).
 QUADRATURE = "diagonal"
 #: Richardson extrapolation: the order is observed per quantity from three nested
-#: grids (N, N/2, N/4) and clipped to ORDER_RANGE; RICHARDSON_ORDER (typical of Fx:
-#: 1.4-1.8 measured) stands in when the three values are not monotone.
+#: grids (N, N/2, N/4) and clipped to ORDER_RANGE (measured on finer grids: Fx 1.4-1.8,
+#: Fz 2-2.8, n = 1/2 at low Bi ~1; an N/4 grid is too coarse to be trusted below
+#: 1.5); RICHARDSON_ORDER stands in when the three values are not monotone.
 RICHARDSON_ORDER = 1.5
-ORDER_RANGE = (1.0, 2.5)
+ORDER_RANGE = (1.5, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson``
 #: adds solves with 1/2 and 1/4 of the cells on the same R and extrapolates F and D.
 PRESETS: dict[str, dict] = {
@@ -225,6 +226,8 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
             richardson(np.array(v)) for v in ([lv.res.F[0] for lv in seq],
                                               [lv.res.F[1] for lv in seq], [lv.D for lv in seq]))
         grid_extra = {"richardson_orders": [px, pz],
+                      "levels": [[lv.disc.r.size - 1, float(lv.res.F[0]), float(lv.res.F[1]),
+                                  lv.D] for lv in seq],
                       "Fx_unextrapolated": float(F[0]), "Fz_unextrapolated": float(F[1]),
                       "Fx_error_estimate": float(abs(Fx_r - F[0])),
                       "Fz_error_estimate": float(abs(Fz_r - F[1]))}
