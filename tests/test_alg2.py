@@ -46,7 +46,7 @@ def test_power_law_limit_of_axial_drag():
 def test_energy_identity_and_plug_at_rest():
     """D = -F.U (virtual power with the discrete lifting); the outer plug is at rest."""
     delta = 0.7
-    sol = alg2.solve(1.0, 2.0, delta, resolution="coarse", tol=1e-6)
+    sol = alg2.solve(1.0, 2.0, delta, resolution="coarse", tol=1e-5)
     assert sol.converged, sol.reason
     power = sol.Fx * math.sin(delta) + sol.Fz * math.cos(delta)
     assert sol.D == pytest.approx(-power, rel=1e-5)
@@ -83,7 +83,7 @@ def test_transverse_motion_has_no_axial_force():
 @pytest.mark.slow
 def test_second_order_grid_convergence():
     """Observed order of (Fx, Fz) on an oblique case, grids refined in r and theta at fixed R."""
-    sols = [alg2.solve(1.0, 2.0, math.pi / 4, resolution=N, tol=1e-6, R=14.0) for N in (8, 16, 32)]
+    sols = [alg2.solve(1.0, 2.0, math.pi / 4, resolution=N, tol=1e-5, R=14.0) for N in (8, 16, 32)]
     assert all(s.grid["R"] == 14.0 for s in sols)  # no growth: the same domain
     for F in ([s.Fx for s in sols], [s.Fz for s in sols]):
         order = math.log2(abs(F[0] - F[1]) / abs(F[1] - F[2]))

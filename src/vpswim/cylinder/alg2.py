@@ -45,13 +45,21 @@ from vpswim.rheology import dissipation, project
 
 log = logging.getLogger(__name__)
 
-#: Preset -> grid sizes (radial cells, azimuthal intervals), tolerance and iteration cap.
+#: Preset -> radial cells ``n_r`` and azimuthal intervals ``M`` on [0, pi] (from
+#: :data:`vpswim.cylinder.grid.PRESETS`), tolerance ``tol`` of the stopping rule,
+#: iteration cap ``max_iter`` and what the preset is for (accuracies measured against
+#: the next finer preset, see benchmarks/cylinder.py).
 PRESETS: dict[str, dict] = {
-    name: {"n_r": N, "M": M, "tol": tol, "max_iter": max_iter}
-    for (name, (N, M)), tol, max_iter in zip(
-        GRID_PRESETS.items(), (1e-4, 1e-5, 1e-5), (30_000, 60_000, 100_000), strict=True
-    )
+    "coarse": {"tol": 1e-4, "max_iter": 30_000,
+               "use": "tests and CI; seconds per solve"},
+    "default": {"tol": 1e-4, "max_iter": 60_000,
+                "use": "the force table; 2x the cells of coarse in r and theta"},
+    "paper": {"tol": 1e-5, "max_iter": 100_000,
+              "use": "reference values and figure 9 fields; 2x the cells of default"},
 }
+for _name, (_N, _M) in GRID_PRESETS.items():
+    PRESETS[_name].update(n_r=_N, M=_M)
+
 #: Over-relaxation of G(u) in the gamma and lambda updates (1 = plain ALG2).
 RELAX = 1.6
 CHECK_EVERY = 10
