@@ -190,6 +190,7 @@ def test_speed_with_J_solves_311_with_that_J():
     c = abs(shape(w).d2X(0.25))
     K = c * (swimmer.FX_PLASTIC - 0.5 * swimmer.A_FZ) / swimmer.A_FZ
     assert y * (J + math.log(c / (a * y))) == pytest.approx(K, rel=1e-10)
+    assert swimmer.effective_J(w, swimmer.speed_with_J(w, J)) == pytest.approx(J, rel=1e-9)
 
 
 def test_reversal_amplitude_is_the_sign_change_of_311():

@@ -15,7 +15,7 @@ from collections.abc import Mapping
 import xarray as xr
 
 from vpswim.validation import checks_consistency, checks_cylinder, checks_swimmer
-from vpswim.validation.check import Check, Claim, NotChecked
+from vpswim.validation.check import Check, Claim, Inputs, NotChecked
 from vpswim.validation.report import render_csv, render_markdown, summary, write_text_atomic
 
 #: Every check function, in report order.
@@ -33,8 +33,6 @@ def run_checks(table: xr.Dataset | None, sweeps: Mapping[str, xr.Dataset]) -> li
         Swimmer sweeps by name (``results/sweeps/{name}.nc``); a point they lack is solved
         with ``ForceTable(table)``.
     """
-    from vpswim.validation.check import Inputs
-
     inp = Inputs(table, sweeps)
     return [c for check in CHECKS for c in check(inp)]
 

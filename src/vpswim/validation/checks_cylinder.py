@@ -297,7 +297,9 @@ def plastic_axial_slope(inp: Inputs) -> list[Check]:
             rms = math.sqrt(np.trapezoid((f_z - A * u) ** 2, outside) / (outside[-1] - outside[0]))
             note = (f"f_z extrapolated linearly in Bi^(-1/(n+1)) at each delta in "
                     f"[{outside[0]:.3g}, pi/2]; least squares over delta (trapezoid rule); "
-                    f"rms misfit {rms:.3g}; f_z(delta_min) = {f_z[0]:.4g} (2 pi = 6.283)")
+                    f"rms misfit {rms:.3g}; f_z(delta_min) = {f_z[0]:.4g} (2 pi = 6.283); "
+                    f"local slope f_z/(pi/2 - delta) at delta = {outside[-2]:.3g}: "
+                    f"{f_z[-2] / u[-2]:.4g} (sets the log terms of (3.11))")
             return claim.compare(A, rel=0.05, note=note)
 
         out.append(claim.evaluate(check))

@@ -175,6 +175,20 @@ def speed_with_J(waveform: Waveform, J: float) -> float:
         with_amplitude(waveform, a * math.exp(-shift)))
 
 
+def _constants(waveform: Waveform) -> tuple[float, float, float]:
+    """c = |X_1''(1/4)|, K = c (f_x(pi/2) - A/2)/A and Q_2 of (3.11)."""
+    c = abs(float(shape(waveform).d2X(0.25)))
+    return c, c * (FX_PLASTIC - 0.5 * A_FZ) / A_FZ, Q2(waveform)
+
+
+def effective_J(waveform: Waveform, W_s: float) -> float:
+    """The J for which (3.11) gives the speed ``W_s``: K/y - log(c/(a y)), y = Q_2 + W_s/a^2."""
+    c, K, q2 = _constants(waveform)
+    a = waveform.amplitude
+    y = q2 + W_s / a**2
+    return K / y - math.log(c / (a * y)) if y > 0 else math.nan
+
+
 def reversal_amplitude(waveform: Waveform, J: float | None = None) -> float:
     """The amplitude below which (3.11) gives W_s < 0, i.e. where Q_2 + W_2 = Q_2.
 
@@ -184,9 +198,7 @@ def reversal_amplitude(waveform: Waveform, J: float | None = None) -> float:
     y = Q_2 is reached iff K/Q_2 >= 1, at a = (c/Q_2) exp(J - K/Q_2). Otherwise y < Q_2
     wherever (3.11) has a root and the result is inf. J defaults to (3.12).
     """
-    c = abs(float(shape(waveform).d2X(0.25)))
-    K = c * (FX_PLASTIC - 0.5 * A_FZ) / A_FZ
-    q2 = Q2(waveform)
+    c, K, q2 = _constants(waveform)
     if K < q2:
         return math.inf
     J = J_integral(waveform) if J is None else J
@@ -205,13 +217,14 @@ def low_amplitude(inp: Inputs) -> list[Check]:
                       + ", ".join(f"{a:g}" for a in A_LOW), 0.0)
 
         def check(name=name, params=params, claim=claim) -> Check:
-            devs, alt, sources = [], [], set()
+            devs, alt, J_eff, sources = [], [], [], set()
             for a in A_LOW:
                 w = make_waveform(name, a, **params)
                 p = inp.swimmer(name, params, 1.0, B_S_LARGE, a)
                 sources.add(p.source)
                 scale = a**2 * Q2(w)
                 devs.append(abs(p.W_s - low_amplitude_plastic_speed(w)) / scale)
+                J_eff.append(effective_J(w, p.W_s))
                 if name == "sine":
                     alt.append(abs(p.W_s - speed_with_J(w, J_PAPER_SINE)) / scale)
             note = (f"J = {J_integral(make_waveform(name, 0.1, **params)):.4f}; deviations "
@@ -219,7 +232,8 @@ def low_amplitude(inp: Inputs) -> list[Check]:
             if alt:
                 note += (f"; with the paper's J = {J_PAPER_SINE:g}: "
                          + ", ".join(f"{d:.1%}" for d in alt))
-            note += "; " + ", ".join(sorted(sources))
+            note += ("; J that reproduces the numerics: " + ", ".join(f"{j:.3f}" for j in J_eff)
+                     + "; " + ", ".join(sorted(sources)))
             return claim.verdict(max(devs), max(devs) <= 0.2, "max rel 0.2", note)
 
         out.append(claim.evaluate(check))
