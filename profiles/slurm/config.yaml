@@ -29,7 +29,7 @@ slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 2
 
 # Batching: every solve job is one (n, Bi, delta) point of a few seconds (coarse: 0.2-1.6 s,
-# default: 1-8 s, paper: ~1 min). Alone each would cost a ~5 s SLURM job, so the solves
+# default: 1-8 s, paper: 8-70 s). Alone each would cost a ~5 s SLURM job, so the solves
 # form one group and every SLURM job runs `group-components` of them one after the other
 # (the plugin runs a group's jobs serially, each as one `srun` job step): about 3-4 min
 # per SLURM job at the default resolution. Each point keeps its own cached file.
@@ -53,11 +53,11 @@ default-resources:
   # slurm_partition: compute   # the partition; unset: the cluster's default partition
   # slurm_account: myproject   # the account to charge; unset: the plugin guesses one
 set-resources:
-  solve:                   # per point: default 1-8 s and 160 MB, paper ~1 min
-    runtime: "3 * attempt"
+  solve:                   # per point: default 1-8 s and 160 MB, paper 8-70 s and 380 MB
+    runtime: "2 * attempt"
     mem_mb: 1500
     cpus_per_task: 1
   fields:                  # figure 9's full-field solves at n = 1, Bi = 1024
-    runtime: "30 * attempt"
+    runtime: "10 * attempt"
     mem_mb: 2000
     cpus_per_task: 1
