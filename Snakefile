@@ -33,8 +33,7 @@ POINTS = wc.points(config)
 FIELDS = wc.field_cases(config)
 FIGURE_DATA = {k: wc.figure_data(config, FIGURES[k].INPUTS) for k in config["figures"]}
 
-# The final targets. A rule file included below may append its own (the validation report
-# results/validation.md, say) before `rule all` reads this list.
+# The final targets; a rule file included below may append its own before `rule all`.
 TARGETS = wc.figure_targets(config)
 
 
@@ -48,6 +47,13 @@ wildcard_constraints:
 include: "workflow/rules/table.smk"
 include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/figures.smk"
+
+
+# Hook for the validation report: once workflow/rules/validation.smk exists it is included
+# here, defines the rule for results/validation.md and appends that file to TARGETS.
+if Path(workflow.basedir, "workflow/rules/validation.smk").exists():
+
+    include: "workflow/rules/validation.smk"
 
 
 rule all:
