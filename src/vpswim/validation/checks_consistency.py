@@ -21,12 +21,15 @@ def energy_identity(inp: Inputs) -> list[Check]:
 
     def check() -> Check:
         ds = inp.need_table()
-        delta = ds["delta"].values
-        gap = np.abs(ds["D"].values + ds["Fx"].values * np.sin(delta)
-                     + ds["Fz"].values * np.cos(delta)) / ds["D"].values
-        stored = float(np.nanmax(ds["energy_gap"].values))
+        delta, good = ds["delta"].values, ds["converged"].values == 1
+        with np.errstate(divide="ignore", invalid="ignore"):
+            gap = np.abs(ds["D"].values + ds["Fx"].values * np.sin(delta)
+                         + ds["Fz"].values * np.cos(delta)) / ds["D"].values
+        gap = np.where(good, gap, 0.0)
+        stored = float(np.nanmax(np.where(good, ds["energy_gap"].values, 0.0)))
         worst = np.unravel_index(int(np.argmax(np.nan_to_num(gap, nan=np.inf))), gap.shape)
-        note = f"worst at {_where(ds, worst)}; stored energy_gap max {stored:.3g}"
+        note = (f"worst at {_where(ds, worst)}; stored energy_gap max {stored:.3g}; "
+                f"{int((~good).sum())} unconverged points excluded")
         value = float(gap[worst])
         return claim.verdict(value, bool(value <= 1e-3 and stored <= 1e-3), "<= 1e-3 (and "
                              "stored energy_gap)", note)
@@ -114,11 +117,13 @@ def convergence(inp: Inputs) -> list[Check]:
 
     def contains() -> Check:
         ds = inp.need_table()
-        r_y = ds["r_yield"].values
+        good = ds["converged"].values == 1
+        r_y = ds["r_yield"].values[good]
         nan = int(np.isnan(r_y).any(axis=-1).sum())
-        ratio = float(np.nanmin(ds["R_outer"].values / np.nanmax(r_y, axis=-1)))
+        ratio = float(np.nanmin(ds["R_outer"].values[good] / np.nanmax(r_y, axis=-1)))
         return domain.verdict(ratio, ratio > 1.0 and nan == 0, "> 1, no NaN r_y",
-                              f"{nan} points with NaN r_y (yielded up to R)")
+                              f"{nan} points with NaN r_y (yielded up to R); "
+                              f"{int((~good).sum())} unconverged points excluded")
 
     return [certified.evaluate(flags), error.evaluate(estimate), domain.evaluate(contains)]
 

@@ -18,6 +18,7 @@ from vpswim.asymptotics.swimmer import (
     low_amplitude_plastic_speed,
     small_amplitude_W2,
 )
+from vpswim.cylinder.axial import plug_radius
 from vpswim.forcelaw import NewtonianLaw
 from vpswim.swimmer import swim
 from vpswim.validation.check import Check, Claim, Inputs, NotChecked
@@ -154,8 +155,9 @@ def power_limits(inp: Inputs) -> list[Check]:
         def burrow(n=n, claim=slide) -> Check:
             p = inp.swimmer("sine", {}, n, B_S_LARGE, 0.2)
             ratio = p.P / (2.0 * math.pi * p.Q**2 * B_S_LARGE)
-            note = (f"{p.source}; finite-Bi axial drag exceeds 2 pi Bi by the factor r_p at "
-                    f"Bi = B_s/Q^n (A8)")
+            r_p = plug_radius(n, B_S_LARGE / p.Q**n)
+            note = (f"{p.source}; at finite Bi the axial drag is 2 pi r_p Bi (A8): "
+                    f"r_p(Bi = B_s/Q^n) = {r_p:.4f}, ratio / r_p = {ratio / r_p:.4f}")
             return claim.compare(ratio, rel=0.1, note=note)
 
         out += [small.evaluate(low), slide.evaluate(burrow)]
