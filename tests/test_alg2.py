@@ -121,3 +121,12 @@ def test_window_force_approaches_2_9(n):
         ratios.append(sol.Fx / delta / (-alpha_n(n) * math.pi * Bi ** ((n + 3) / (n + 1))))
     assert ratios[0] > ratios[1] > 1.0
     assert ratios[1] - 1.0 < 0.7 * (ratios[0] - 1.0)
+
+
+@pytest.mark.slow
+def test_forces_do_not_move_when_R_grows():
+    """Near the window (delta Bi = 5) the outer zone yields weakly; R = 4 suffices."""
+    small, large = (alg2.solve(1.0, 100.0, 0.05, resolution="coarse", R=R) for R in (4.0, 7.0))
+    assert np.nanmax(small.r_yield) < 4.0
+    assert small.Fx == pytest.approx(large.Fx, rel=3e-4)
+    assert small.Fz == pytest.approx(large.Fz, rel=3e-4)
