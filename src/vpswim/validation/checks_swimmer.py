@@ -20,6 +20,7 @@ from vpswim.asymptotics.swimmer import (
 )
 from vpswim.cylinder.axial import plug_radius
 from vpswim.forcelaw import NewtonianLaw
+from vpswim.kinematics import arclength
 from vpswim.swimmer import swim
 from vpswim.validation.check import Check, Claim, Inputs, NotChecked
 from vpswim.waveforms import Waveform, make_waveform, shape, with_amplitude
@@ -164,6 +165,15 @@ def power_limits(inp: Inputs) -> list[Check]:
     return out
 
 
+def power_large_a(inp: Inputs) -> list[Check]:
+    """Figure 4 caption: 2 pi Q^2 ~ 32 pi a^2 for the sinusoid when a >> 1 (Q ~ 4a)."""
+    claim = Claim("swimmer.power_burrowing_large_a", "swimmer", "figure 4 caption",
+                  "sinusoid, a >> 1: the burrowing power 2 pi Q^2 B_s ~ 32 pi a^2 B_s (ratio at "
+                  "a = 30)", 1.0)
+    ratio = 2.0 * math.pi * arclength(make_waveform("sine", 30.0)) ** 2 / (32.0 * math.pi * 900.0)
+    return [claim.compare(ratio, rel=0.01, note="Q (2.13) by quadrature")]
+
+
 def speed_with_J(waveform: Waveform, J: float) -> float:
     """W_s of (3.11) with the constant J replaced by ``J``.
 
@@ -276,4 +286,4 @@ def _numerical_reversal(inp: Inputs, sharpness: float) -> str:
 
 
 CHECKS = (hancock, newtonian_efficiency, burrowing_window, burrowing_deficit_check,
-          peak_efficiency, power_limits, low_amplitude, speed_reversal)
+          peak_efficiency, power_limits, power_large_a, low_amplitude, speed_reversal)
