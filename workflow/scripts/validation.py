@@ -17,8 +17,8 @@ sweeps = {name: read_netcdf(path)
 checks = run_checks(table, sweeps)
 logging.info("validation: %s", summary(checks))
 provenance = {"table": str(snakemake.input.table),
-              **{f"table {k}": str(table.attrs.get(k, "")) for k in
-                 ("git_hash", "method", "resolution", "created")},
+              **{f"table {k}": str(table.attrs[k]) for k in
+                 ("git_hash", "method", "resolution", "created") if table.attrs.get(k)},
               "sweeps": ", ".join(sweeps) or "none"}
 write_text_atomic(render_markdown(checks, provenance), snakemake.output.md)
 write_text_atomic(render_csv(checks), snakemake.output.csv)
