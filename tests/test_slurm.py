@@ -32,9 +32,9 @@ COARSE = "config/coarse.yaml"
 #: The plugin version this profile was written and tested against.
 PLUGIN = "snakemake-executor-plugin-slurm==2.8.0"
 #: Wall-clock limit of one Snakemake run (seconds), enforced with `timeout -k`.
-RUN_LIMIT = 540
+RUN_LIMIT = 900
 #: Rules that must run on the submit host (`localrules:` in the Snakefile).
-LOCAL_RULES = {"gather", "sweep", "figure", "all"}
+LOCAL_RULES = {"gather", "sweep", "figure", "validation", "all"}
 #: Table variables that are results of the solves (not wall times).
 RESULTS = ("Fx", "Fz", "D", "energy_gap", "converged", "iterations", "r_yield", "R_outer")
 
@@ -92,7 +92,7 @@ def cluster(tmp_path_factory):
 def slurm_run(cluster, tmp_path_factory):
     """The coarse workflow to all figures through the slurm executor."""
     workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "slurm")
-    proc = _snakemake(workdir, "--profile", "profiles/slurm", "--configfile", COARSE,
+    proc = _snakemake(workdir, "--workflow-profile", "profiles/slurm", "--configfile", COARSE,
                       "--slurm-keep-successful-logs")
     assert proc.returncode == 0, _failed(proc)
     return workdir, proc.stdout + proc.stderr

@@ -1,11 +1,14 @@
 # Run the workflow on a SLURM cluster with snakemake-executor-plugin-slurm:
 #
-#   pip install 'snakemake-executor-plugin-slurm==2.8.0'      # or: pip install -e '.[slurm]'
-#   snakemake --profile profiles/slurm                         # from the repository root (login node)
-#   snakemake --profile profiles/slurm --configfile config/coarse.yaml   # a quick smoke run
+#   pip install -e '.[slurm]'          # vpswim + snakemake-executor-plugin-slurm 2.8.0
+#   snakemake --workflow-profile profiles/slurm                              # everything
+#   snakemake --workflow-profile profiles/slurm --configfile config/coarse.yaml  # smoke run
 #
+# Pass it as --workflow-profile: that replaces profiles/default (2 local cores), which
+# Snakemake would otherwise load on top of a --profile. A site-wide --profile (account,
+# partition) can still be given too; keys set here win.
 # Snakemake itself stays on the login node: it submits the solves, runs the cheap rules
-# (gather, sweep, figure: `localrules:` in the Snakefile) and polls SLURM with squeue.
+# (gather, sweep, figure, validation: `localrules:` in the Snakefile) and polls SLURM.
 # docs/cluster.md explains every choice below and how the resources were sized.
 executor: slurm
 jobs: 100                  # SLURM jobs queued or running at once

@@ -125,6 +125,9 @@ up() {
     start_daemon slurmctld -D -f "$SLURM_CONF"
     start_daemon slurmd -D -N localhost -f "$SLURM_CONF"
     wait_node_idle
+    for name in "${DAEMONS[@]}"; do # e.g. a port held by a daemon of an earlier cluster
+        alive "$name" || { log "$name exited: see $STATE/$name.out"; exit 1; }
+    done
     log "up: $(sinfo -h -N -o '%N %t %c CPUs %m MB')"
 }
 
