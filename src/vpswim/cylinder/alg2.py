@@ -374,13 +374,6 @@ def _remaining_change(history: list[tuple[float, float]]) -> float:
     return float(np.max(remaining / np.maximum(np.abs(F2), floor)))
 
 
-def _resolve(resolution: str | int) -> dict:
-    if isinstance(resolution, str) and resolution in PRESETS:
-        return PRESETS[resolution]
-    return {"n_r": resolution, "M": None, "tol": PRESETS["default"]["tol"],
-            "max_iter": PRESETS["default"]["max_iter"]}
-
-
 def solve(
     n: float,
     Bi: float,
@@ -399,7 +392,9 @@ def solve(
     n, Bi, delta
         Power-law index, Bingham number (2.6), motion angle.
     resolution
-        A key of :data:`PRESETS` or an integer number of radial cells.
+        A key of :data:`PRESETS` or an integer number of radial cells (then the
+        azimuthal intervals follow :func:`vpswim.cylinder.grid.preset_sizes` and the
+        tolerances the default preset).
     tol
         Tolerance on the energy gap, the relative residual |G(u) - gamma| and the
         extrapolated relative change of the forces (preset value if None).
@@ -410,9 +405,15 @@ def solve(
     R
         Initial outer radius (from :func:`vpswim.cylinder.grid.initial_radius` if None);
         grown automatically while the yielded zone reaches the last cells.
+
+    Returns
+    -------
+    CylinderSolution
+        Fields at the radial Gauss points (``r[0] > 1``, ``r[-1] < R``; ``grid["R"]``
+        is the outer radius) and the azimuths ``theta``.
     """
     start = time.perf_counter()
-    preset = _resolve(resolution)
+    preset = PRESETS.get(str(resolution), PRESETS["default"])
     tol = preset["tol"] if tol is None else tol
     max_iter = preset["max_iter"] if max_iter is None else max_iter
     rho = max(Bi, 1.0)
@@ -451,11 +452,12 @@ def _solution(disc: Discretisation, run: _Run, n: float, Bi: float, delta: float
     gammadot = np.sqrt(np.sum(st.gamma**2, axis=0))
     tau = np.sqrt(np.sum(st.lam**2, axis=0))
     r_y = outer_yield_radius(disc.rq, gammadot, n)
+    reason = run.reason + ("; yielded zone reaches R" if np.any(np.isnan(r_y)) else "")
     grid = {**disc.grid.describe(), "points": "gauss", "rho": st.rho, "R_growths": growth}
     return CylinderSolution(
         n=n, Bi=Bi, delta=delta, Fx=run.Fx, Fz=run.Fz, D=run.D, energy_gap=run.gap,
         residual=run.residual, iterations=iterations, seconds=seconds,
-        converged=run.converged, reason=run.reason, method="alg2", r=disc.rq,
+        converged=run.converged, reason=reason, method="alg2", r=disc.rq,
         theta=disc.grid.theta, u=u, v=v, w=w, gammadot=gammadot, tau=tau,
         r_yield=resample(disc.grid.theta, r_y), grid=grid,
     )
