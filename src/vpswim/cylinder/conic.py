@@ -8,9 +8,12 @@ streamfunction and the axial velocity on a graded polar grid,
 F = -dJ*/dU from the duals, so the energy identity D = -F.U holds at the
 discrete optimum (``energy_gap`` measures how well the solver reached it).
 
-The outer radius R is chosen from the solution: a probe solve at half the
-resolution (R grown four-fold while the yielded zone reaches it) locates the
-outer yield radius r_y, and the production grid ends at 1 + MARGIN (max r_y - 1).
+The outer radius R is chosen from the solution: a 16 x 16 probe solve (R grown
+four-fold while the yielded zone reaches it) locates the outer yield radius r_y,
+and the production grid ends at 1 + MARGIN (max r_y - 1) (doubled and re-solved
+if its yielded zone still reaches R). The probe is the same for every preset, so
+grids of one case at different resolutions are refinements of one mapping, and the
+``default`` and ``paper`` presets Richardson-extrapolate F and D from three of them.
 The radial grid is uniform in log r with tanh clustering at the wall so that
 the viscous wall layer of thickness Bi^(-1/(n+1)) (A9) holds a fraction
 WALL_FRACTION of the radial cells.
@@ -26,6 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
+from vpswim._checks import require_choice, require_range
 from vpswim.cylinder import axial, yield_surface
 from vpswim.cylinder.conic_discrete import Discretisation, build
 from vpswim.cylinder.conic_program import ConicResult, solve_program
@@ -46,6 +50,16 @@ RICHARDSON_ORDER = 1.5
 ORDER_RANGE = (1.5, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson``
 #: adds solves with 1/2 and 1/4 of the cells on the same R and extrapolates F and D.
+#: Measured force errors against a converged reference (Richardson from 192^2, 96^2,
+#: 48^2) on the issue-3 case set (n = 1, delta = pi/2, Bi = 10..4096; Bi = 100 at
+#: delta = 0.05 and 1e-3; Bi = 1000 at delta = 1e-3; n = 1/2, 2 at Bi = 10):
+#:
+#: * ``coarse`` (24^2, plain): 0.12-3.2 % (worst: delta = 1e-3, Bi = 100), 0.15-0.65 s;
+#: * ``default`` (48^2 extrapolated): <= 0.16 % (worst: Bi = 4096), 0.8-2.5 s;
+#: * ``paper`` (96^2 extrapolated): <= 0.08 %, 6-10 s (n = 1).
+#:
+#: (CPU seconds per solve on a shared, loaded 2-core machine; the reference's own
+#: uncertainty, its last Richardson correction, is 0.01-0.1 %.)
 PRESETS: dict[str, dict] = {
     "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION, "quadrature": QUADRATURE},
     "default": {"nr": 48, "ntheta": 48, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
@@ -97,7 +111,7 @@ def wall_layer(n: float, Bi: float) -> float:
 def _discretise(n: float, Bi: float, R: float, spec: dict) -> Discretisation:
     slope = math.log1p(wall_layer(n, Bi)) / spec["wall"]
     return build(radii(spec["nr"], R, slope), np.linspace(0.0, np.pi, spec["ntheta"] + 1),
-                 spec.get("quadrature", "quarter"))
+                 spec["quadrature"])
 
 
 def _nodal(disc: Discretisation, values: np.ndarray) -> np.ndarray:
@@ -142,9 +156,10 @@ def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict, tol:
 
 
 def _spec(resolution: str | int) -> dict:
+    """A preset, or a plain (unextrapolated) k x k grid for an integer k >= 4."""
     if isinstance(resolution, str):
-        return dict(PRESETS[resolution])
-    k = int(resolution)
+        return dict(PRESETS[require_choice("resolution", resolution, tuple(PRESETS))])
+    k = int(require_range("resolution", resolution, 4))
     return {"nr": k, "ntheta": k, "wall": WALL_FRACTION, "quadrature": QUADRATURE}
 
 
@@ -163,8 +178,26 @@ def solve(
 ) -> CylinderSolution:
     """Flow and drag at (n, Bi, delta) for 0 <= delta <= pi/2 (App. A.1).
 
-    ``warm_start`` (a conic solution at a neighbouring point) supplies the outer
-    yield radius, which skips the probe solve.
+    Parameters
+    ----------
+    n, Bi, delta
+        Power-law index, Bingham number (2.6) and motion angle.
+    resolution
+        A key of :data:`PRESETS` or an integer k (a plain k x k grid, no extrapolation).
+    tol
+        Clarabel's relative gap and feasibility tolerance (DEFAULT_TOL if None).
+    warm_start
+        A solution at a neighbouring point: its outer yield radius sets R and the
+        probe solve is skipped.
+
+    Returns
+    -------
+    CylinderSolution
+        ``grid`` records R, the grid, and for extrapolating presets each level's
+        (cells, Fx, Fz, D), the observed orders and the error estimates (the size of
+        the Richardson correction). ``converged`` means every Clarabel solve ended
+        Solved/AlmostSolved, the yielded zone stays inside R and the energy gap is
+        at most GAP_TOL; it does not certify the discretisation error.
     """
     t0 = time.perf_counter()
     tol = DEFAULT_TOL if tol is None else float(tol)
@@ -260,5 +293,5 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         r_yield=yield_surface.resample(disc.theta, r_y),
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "wall_fraction": spec["wall"], "R": R,
               "h_wall": float(disc.r[1] - disc.r[0]),
-              "quadrature": spec.get("quadrature", "quarter"), **grid_extra},
+              "quadrature": spec["quadrature"], **grid_extra},
     )
