@@ -64,7 +64,7 @@ for _name, (_N, _M) in GRID_PRESETS.items():
 RELAX = 1.6
 CHECK_EVERY = 10
 #: Force stationarity is judged over windows of this many checks.
-DRIFT_WINDOW = 5
+DRIFT_WINDOW = 10
 #: rho is rebalanced every BALANCE_EVERY checks ...
 BALANCE_EVERY = 5
 #: Rebalance rho when one residual exceeds the other by this factor ...
@@ -359,11 +359,12 @@ def _iterate(disc: Discretisation, st: _State, n: float, Bi: float, delta: float
 def _remaining_change(history: list[tuple[float, float]]) -> float:
     """Relative change of (Fx, Fz) still to come.
 
-    The changes over the last two windows of DRIFT_WINDOW checks are
+    The changes over the last two windows of checks (DRIFT_WINDOW checks, or a
+    tenth of the run if longer, so that slow linear convergence is seen) are
     extrapolated geometrically (ratio capped at 0.95, so a stalled iteration
     counts its last change 20 times).
     """
-    w = DRIFT_WINDOW
+    w = max(DRIFT_WINDOW, len(history) // 10)
     if len(history) < 2 * w + 1:
         return math.inf
     F0, F1, F2 = (np.asarray(history[i]) for i in (-2 * w - 1, -w - 1, -1))
