@@ -80,8 +80,10 @@ PLUG_TOL = 1e-4
 GDOT_TOL = 1e-4
 #: Clarabel's relative gap and feasibility tolerance.
 DEFAULT_TOL = 1e-7
-#: Largest energy gap |D + F.U| / D of a certified solution (the force goal is 3e-3).
+#: Largest energy gap |D + F.U| / D of a certified solution (the force goal is 3e-3);
+#: a larger gap triggers a re-solve with a tolerance ten times tighter, down to MIN_TOL.
 GAP_TOL = 5e-4
+MIN_TOL = 1e-9
 MAX_GROW = 6
 
 
@@ -229,6 +231,12 @@ def solve(
     sol = _solution(n, Bi, delta, U, fine, coarse, R, spec, tol)
     sol.iterations = sum(lv.res.iterations for lv in levels)
     sol.grid["solves"] = len(levels)
+    if sol.energy_gap > GAP_TOL and tol > MIN_TOL:
+        log.info("conic: energy gap %.1e at tol %.0e, re-solving tighter", sol.energy_gap, tol)
+        again = solve(n, Bi, delta, resolution=resolution, tol=tol / 10.0, warm_start=warm_start)
+        again.iterations += sol.iterations
+        again.grid["solves"] += sol.grid["solves"]
+        sol = again
     sol.seconds = time.perf_counter() - t0
     return sol
 
@@ -274,7 +282,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     statuses = [lv.res.status for lv in (fine, *coarse)]
     solved = all(st in ("Solved", "AlmostSolved") for st in statuses)
     inside = bool(np.isfinite(r_y).all())
-    gap_ok = energy_gap <= max(GAP_TOL, 100.0 * tol)
+    gap_ok = energy_gap <= GAP_TOL
     residual = max(lv.res.gap for lv in (fine, *coarse))
     converged = solved and inside and gap_ok
     if not solved:
