@@ -132,6 +132,10 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     settings.tol_gap_abs = tol * 1e-2
     settings.tol_feas = tol
     settings.max_threads = 1
+    # Iterative refinement of the KKT solves cost ~40% of the time and changed the
+    # forces by < 1e-7 (relative) in the measured cases; an inaccurate end point
+    # shows in the energy gap, which makes the caller re-solve tighter.
+    settings.iterative_refinement_enable = False
     solver = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings)
     sol = solver.solve()
     x = np.asarray(sol.x)
