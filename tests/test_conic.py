@@ -88,7 +88,7 @@ def test_window_law_trend(n: float) -> None:
     """In the window Fx/delta approaches -alpha_n pi Bi^((n+3)/(n+1)) as Bi grows (2.9)-(2.10)."""
     ratio = []
     for Bi in (30.0, 300.0, 3000.0):
-        delta = 1e-3 * Bi ** (-2.0 / (n + 1.0))
+        delta = 0.05 * Bi ** (-2.0 / (n + 1.0))
         sol = _solve(n, Bi, delta)
         assert sol.converged, sol.reason
         ratio.append(sol.Fx / (-alpha_n(n) * math.pi * Bi ** ((n + 3) / (n + 1)) * delta))

@@ -32,7 +32,7 @@ from scipy import optimize
 from vpswim._checks import require_choice, require_range
 from vpswim.cylinder import axial, yield_surface
 from vpswim.cylinder.conic_discrete import Discretisation, build
-from vpswim.cylinder.conic_program import ConicResult, solve_program
+from vpswim.cylinder.conic_program import SOLVED, ConicResult, solve_program
 from vpswim.cylinder.solution import CylinderSolution
 
 log = logging.getLogger(__name__)
@@ -79,7 +79,7 @@ PLUG_TOL = 1e-4
 #: Strain rate, relative to its maximum, above which a point counts as yielded.
 GDOT_TOL = 1e-4
 #: Clarabel's relative gap and feasibility tolerance.
-DEFAULT_TOL = 1e-7
+DEFAULT_TOL = 1e-8
 #: Largest energy gap |D + F.U| / D of a certified solution (the force goal is 3e-3);
 #: a larger gap triggers a re-solve with a tolerance ten times tighter, down to MIN_TOL.
 GAP_TOL = 5e-4
@@ -280,7 +280,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     gammadot = _nodal(disc, gd_q)
     gammadot[gammadot < 0.0] = 0.0
     statuses = [lv.res.status for lv in (fine, *coarse)]
-    solved = all(st in ("Solved", "AlmostSolved") for st in statuses)
+    solved = all(st in SOLVED for st in statuses)
     inside = bool(np.isfinite(r_y).all())
     gap_ok = energy_gap <= GAP_TOL
     residual = max(lv.res.gap for lv in (fine, *coarse))

@@ -70,9 +70,17 @@ def _interleave(blocks: list[sp.csr_matrix], nq: int) -> sp.csr_matrix:
     return sp.vstack(blocks).tocsr()[perm]
 
 
+#: Clarabel statuses accepted as a solution.
+SOLVED = ("Solved", "AlmostSolved")
+
+
 def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, float],
                   tol: float) -> ConicResult:
-    """Build and solve the conic program; return the fields and dual forces."""
+    """Build and solve the conic program; return the fields and dual forces.
+
+    Iterative refinement of the KKT solves is off (it cost ~40% of the time and
+    changed the forces by < 1e-7) unless a first attempt ends unsolved.
+    """
     G, a = disc.G, disc.weight
     nq, ny = a.size, G.shape[1]
     p = n + 1.0
@@ -126,18 +134,19 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     A = sp.vstack(A_parts).tocsc()
     b = np.concatenate(b_parts)
 
-    settings = clarabel.DefaultSettings()
-    settings.verbose = False
-    settings.tol_gap_rel = tol
-    settings.tol_gap_abs = tol * 1e-2
-    settings.tol_feas = tol
-    settings.max_threads = 1
-    # Iterative refinement of the KKT solves cost ~40% of the time and changed the
-    # forces by < 1e-7 (relative) in the measured cases; an inaccurate end point
-    # shows in the energy gap, which makes the caller re-solve tighter.
-    settings.iterative_refinement_enable = False
-    solver = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings)
-    sol = solver.solve()
+    iterations, seconds = 0, 0.0
+    for refine in (False, True):
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        settings.tol_gap_rel = tol
+        settings.tol_gap_abs = tol * 1e-2
+        settings.tol_feas = tol
+        settings.max_threads = 1
+        settings.iterative_refinement_enable = refine
+        sol = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings).solve()
+        iterations, seconds = iterations + sol.iterations, seconds + sol.solve_time
+        if str(sol.status) in SOLVED:
+            break
     x = np.asarray(sol.x)
     z = np.asarray(sol.z)
     zm = z[:A_main.shape[0]].reshape(nq, 1 + N_STRAIN)
@@ -147,5 +156,5 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     return ConicResult(
         y=x[:ny], gammadot=np.linalg.norm(gvec, axis=1), tau=np.linalg.norm(zm[:, 1:], axis=1) / a,
         F=F, objective=obj, gap=abs(obj - dobj) / max(abs(obj), 1e-300),
-        status=str(sol.status), iterations=int(sol.iterations), seconds=float(sol.solve_time),
+        status=str(sol.status), iterations=int(iterations), seconds=float(seconds),
     )
