@@ -132,3 +132,13 @@ def test_agrees_with_alg2(n: float, Bi: float, delta: float) -> None:
     assert mine.converged and ref.converged
     assert mine.Fx == pytest.approx(ref.Fx, rel=2e-3)
     assert mine.Fz == pytest.approx(ref.Fz, rel=2e-3)
+
+
+def test_warm_start_skips_probe() -> None:
+    """A neighbouring solution sets R (no probe solve) without moving the forces."""
+    cold = _solve(1.0, 10.0, 0.8)
+    warm = solve_cylinder(1.0, 10.0, 0.8, method="conic", resolution="coarse",
+                          warm_start=_solve(1.0, 10.0, 0.7))
+    assert warm.grid["solves"] < cold.grid["solves"]
+    assert warm.Fx == pytest.approx(cold.Fx, rel=3e-3)
+    assert warm.Fz == pytest.approx(cold.Fz, rel=3e-3)

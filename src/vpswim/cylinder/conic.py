@@ -54,9 +54,10 @@ ORDER_RANGE = (1.5, 2.5)
 #: 48^2) on the issue-3 case set (n = 1, delta = pi/2, Bi = 10..4096; Bi = 100 at
 #: delta = 0.05 and 1e-3; Bi = 1000 at delta = 1e-3; n = 1/2, 2 at Bi = 10):
 #:
-#: * ``coarse`` (24^2, plain): 0.12-3.2 % (worst: delta = 1e-3, Bi = 100), 0.15-0.65 s;
-#: * ``default`` (48^2 extrapolated): <= 0.16 % (worst: Bi = 4096), 0.8-2.5 s;
-#: * ``paper`` (96^2 extrapolated): <= 0.08 %, 6-10 s (n = 1).
+#: * ``coarse`` (24^2, plain): 0.12-3.2 % (worst: delta = 1e-3, Bi = 100), 0.1-0.6 s;
+#: * ``default`` (48^2 extrapolated): <= 0.16 % (worst: Bi = 4096), 0.7-1.0 s (n = 1),
+#:   1.6-1.7 s (n = 1/2, 2);
+#: * ``paper`` (96^2 extrapolated): <= 0.08 %, 5-10 s (n = 1).
 #:
 #: (CPU seconds per solve on a shared, loaded 2-core machine; the reference's own
 #: uncertainty, its last Richardson correction, is 0.01-0.1 %.)
