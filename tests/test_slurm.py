@@ -65,6 +65,12 @@ def _copy_workflow(dest: Path) -> Path:
     return dest
 
 
+def _coarse_config(workdir: Path) -> dict:
+    """The coarse config with the schema's defaults filled in."""
+    schema = workdir / "workflow" / "schemas" / "config.schema.yaml"
+    return wc.check_config(yaml.safe_load((workdir / COARSE).read_text()), schema)
+
+
 def _failed(proc: subprocess.CompletedProcess) -> str:
     return f"exit {proc.returncode}\n--- stdout\n{proc.stdout[-3000:]}\n--- stderr\n" \
            f"{proc.stderr[-6000:]}"
@@ -102,7 +108,7 @@ def slurm_run(cluster, tmp_path_factory):
 def local_table(tmp_path_factory) -> Path:
     """results/table.nc of a local run of the same config (the default profile, -j2)."""
     workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "local")
-    proc = _snakemake(workdir, "--configfile", COARSE, "results/table.nc")
+    proc = _snakemake(workdir, "results/table.nc", "--configfile", COARSE)
     assert proc.returncode == 0, _failed(proc)
     return workdir / "results" / "table.nc"
 
@@ -128,7 +134,7 @@ def _points_in(slurm_log: Path) -> set[str]:
 
 def test_all_figures_built_through_slurm(slurm_run):
     workdir, log = slurm_run
-    config = wc.check_config(yaml.safe_load((workdir / COARSE).read_text()))
+    config = _coarse_config(workdir)
     for target in wc.figure_targets(config):
         assert (workdir / target).stat().st_size > 0, target
     jobs = _submitted(log)
@@ -143,7 +149,7 @@ def test_all_figures_built_through_slurm(slurm_run):
 
 def test_solves_batched_into_few_slurm_jobs(slurm_run):
     workdir, log = slurm_run
-    config = wc.check_config(yaml.safe_load((workdir / COARSE).read_text()))
+    config = _coarse_config(workdir)
     n_points = len(wc.points(config))
     logs = [Path(p.replace("%j", j)) for j, p in _submitted(log).items()]
     groups = [p for p in logs if _job_kind(p) == "group_solve_batch_solve"]
