@@ -79,12 +79,14 @@ R_PROBE_MIN = 4.0
 PLUG_TOL = 1e-4
 #: Strain rate, relative to its maximum, above which a point counts as yielded.
 GDOT_TOL = 1e-4
-#: Clarabel's relative gap and feasibility tolerance for n = 1, and for n != 1 (the
-#: rotated-cone programs), where the window force Fx moved by 0.2-0.7 % from 1e-8 to 1e-9
-#: (n = 1: 0.03 %). For n = 1/2 in the window at Bi ~ 1000 Fx still moves by ~1 % from
-#: 1e-9 to 1e-10: interior-point noise in the duals that the energy gap cannot see.
+#: Clarabel's relative gap and feasibility tolerance; DEFAULT_TOL_POWER for n != 1 (the
+#: rotated-cone programs) at delta < SMALL_DELTA. Fx carries a share ~ sin(delta) of D,
+#: and in the window it moved by 0.2-0.7 % from 1e-8 to 1e-9 for n != 1 (n = 1: 0.03 %);
+#: for n = 1/2 at Bi ~ 1000 it still moves by ~1 % from 1e-9 to 1e-10: interior-point
+#: noise in the duals that the energy gap cannot see.
 DEFAULT_TOL = 1e-8
 DEFAULT_TOL_POWER = 1e-9
+SMALL_DELTA = 0.1
 #: Largest energy gap |D + F.U| / D of a certified solution (the force goal is 3e-3);
 #: a larger gap triggers a re-solve with a tolerance ten times tighter, down to MIN_TOL.
 GAP_TOL = 5e-4
@@ -192,8 +194,8 @@ def solve(
     resolution
         A key of :data:`PRESETS` or an integer k (a plain k x k grid, no extrapolation).
     tol
-        Clarabel's relative gap and feasibility tolerance (if None: DEFAULT_TOL for
-        n = 1, DEFAULT_TOL_POWER otherwise).
+        Clarabel's relative gap and feasibility tolerance (if None: DEFAULT_TOL, or
+        DEFAULT_TOL_POWER for n != 1 at delta < SMALL_DELTA).
     warm_start
         A solution at a neighbouring point: its outer yield radius sets R and the
         probe solve is skipped.
@@ -209,7 +211,7 @@ def solve(
     """
     t0 = time.perf_counter()
     if tol is None:
-        tol = DEFAULT_TOL if n == 1.0 else DEFAULT_TOL_POWER
+        tol = DEFAULT_TOL_POWER if n != 1.0 and delta < SMALL_DELTA else DEFAULT_TOL
     tol = float(tol)
     spec = _spec(resolution)
     U = (math.sin(delta), math.cos(delta))
