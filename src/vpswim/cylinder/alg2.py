@@ -51,9 +51,12 @@ log = logging.getLogger(__name__)
 #: the next finer preset, see benchmarks/cylinder.py).
 PRESETS: dict[str, dict] = {
     "coarse": {"tol": 1e-4, "max_iter": 30_000,
-               "use": "tests and CI; seconds per solve"},
+               "use": "tests and CI; |dF|/|F| vs default <= 1e-3 on the benchmark set "
+                      "(5e-4 at Bi = 1000, 1e-3 at Bi = 4096, 2e-3 of Fx at Bi = 100, "
+                      "delta = 1e-3)"},
     "default": {"tol": 1e-4, "max_iter": 60_000,
-                "use": "the force table; 2x the cells of coarse in r and theta"},
+                "use": "the force table; 2x the cells of coarse in r and theta; "
+                       "|dF|/|F| vs paper <= 3e-4 on the benchmark set"},
     "paper": {"tol": 1e-5, "max_iter": 100_000,
               "use": "reference values and figure 9 fields; 2x the cells of default"},
 }
