@@ -135,10 +135,10 @@ def synthetic_table(
 def synthetic_solution(
     n: float, Bi: float, delta: float, *, converged: bool = True
 ) -> CylinderSolution:
-    """A hand-built CylinderSolution (theta on 17 points, not THETA_Y) with synthetic forces."""
+    """A hand-built CylinderSolution: fields on 17 azimuths, r_yield on THETA_Y."""
     Fx, Fz = (float(f) for f in synthetic_forces(delta, n, Bi))
     theta = np.linspace(0.0, np.pi, 17)
-    r_y = synthetic_r_yield(delta, n, Bi, theta)
+    r_y = synthetic_r_yield(delta, n, Bi, THETA_Y)
     r = np.linspace(1.0, 1.0 + 3.0 * (r_y.max() - 1.0), 8)
     zeros = np.zeros((r.size, theta.size))
     return CylinderSolution(

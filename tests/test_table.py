@@ -96,14 +96,17 @@ def test_point_record_from_a_hand_built_solution():
         assert rec[name].item() == getattr(sol, name)
     assert rec["converged"].dtype == np.int8 and rec["converged"].item() == 1
     assert rec["R_outer"].item() == sol.r[-1]
-    # r_yield on 17 azimuths resampled linearly onto THETA_Y: at the shared nodes it is exact,
-    # elsewhere within the linear-interpolation bound h^2/8 max|r''| of the analytic r_y(theta)
-    r_y = rec["r_yield"].values.ravel()
-    np.testing.assert_array_equal(r_y[::2], sol.r_yield)
-    exact = synthetic_r_yield(0.3, 1.0, 2.0)
-    amp = exact.max() - exact.min()  # r_y = c + (amp/2) cos 2theta: |r''| <= 2 amp
-    assert np.max(np.abs(r_y - exact)) <= (np.pi / 16) ** 2 / 8 * 2 * amp
+    # r_yield is sampled on THETA_Y whatever the fields' azimuths (17 here): stored as is
+    np.testing.assert_array_equal(rec["r_yield"].values.ravel(), sol.r_yield)
+    np.testing.assert_allclose(sol.r_yield, synthetic_r_yield(0.3, 1.0, 2.0))
     assert json.loads(rec.attrs["grid"])["n_theta"] == 17 and rec.attrs["method"] == "synthetic"
+
+
+def test_point_record_rejects_r_yield_off_theta_y():
+    sol = synthetic_solution(1.0, 2.0, 0.3)
+    sol.r_yield = sol.r_yield[::2]
+    with pytest.raises(TableError, match="THETA_Y"):
+        point_record(sol)
 
 
 def _records(n_values, Bi_values, delta_values, bad=None):
@@ -122,7 +125,7 @@ def test_assemble_table_rebuilds_the_rectangular_table():
     ref = synthetic_table(*GRID)
     for name in ("Fx", "Fz", "D", "converged", "iterations", "seconds", "R_outer"):
         np.testing.assert_array_equal(ds[name].values, ref[name].values, err_msg=name)
-    np.testing.assert_allclose(ds["r_yield"].values[..., ::2], ref["r_yield"].values[..., ::2])
+    np.testing.assert_allclose(ds["r_yield"].values, ref["r_yield"].values)
     assert ds.attrs["method"] == "synthetic" and ds.attrs["resolution"] == "coarse"
     assert json.loads(ds.attrs["config"]) == {"k": 1}
     assert {"vpswim_version", "git_hash", "created"} <= set(ds.attrs)
@@ -412,7 +415,7 @@ def test_r_yield_interpolates_the_yield_radius():
 def test_fields_record_round_trip(tmp_path):
     sol = synthetic_solution(1.0, 1024.0, 0.05)
     ds = read_netcdf(write_netcdf_atomic(fields_record(sol), tmp_path / "f.nc"))
-    assert dict(ds.sizes) == {"r": sol.r.size, "theta": sol.theta.size}
+    assert dict(ds.sizes) == {"r": sol.r.size, "theta": sol.theta.size, "theta_y": THETA_Y.size}
     for name in ("u", "v", "w", "gammadot", "tau"):
         assert ds[name].dims == ("r", "theta")
         np.testing.assert_array_equal(ds[name].values, getattr(sol, name))

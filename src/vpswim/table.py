@@ -39,6 +39,8 @@ SCHEMA: dict[str, tuple[tuple[str, ...], str, str]] = {
     "seconds": (_GRID, "wall time of the solve", "s"),
     "r_yield": ((*_GRID, "theta"), "outer yield radius r_y(theta) / cylinder radius", "1"),
     "R_outer": (_GRID, "outer radius of the computational domain / cylinder radius", "1"),
+    "Fx_error": (_GRID, "solver's estimate of the discretisation error of F_x (NaN: none)", "1"),
+    "Fz_error": (_GRID, "solver's estimate of the discretisation error of F_z (NaN: none)", "1"),
 }
 _DATA = tuple(k for k in SCHEMA if k not in ("n", "Bi", "delta", "theta"))
 TITLE = "vpswim cylinder force table (Hewitt & Balmforth 2022, section 2.1)"
@@ -62,17 +64,23 @@ def make_table(
     seconds: np.ndarray,
     r_yield: np.ndarray,
     R_outer: np.ndarray,
+    Fx_error: np.ndarray | float = np.nan,
+    Fz_error: np.ndarray | float = np.nan,
     attrs: Mapping[str, str] | None = None,
 ) -> xr.Dataset:
     """Build a schema-conforming Dataset from arrays of shape (n, Bi, delta[, theta]).
 
-    ``attrs`` are added to the global attributes ``title`` and ``Conventions``.
+    ``Fx_error``, ``Fz_error`` default to NaN (no estimate). ``attrs`` are added
+    to the global attributes ``title`` and ``Conventions``.
     """
     coords = {"n": np.asarray(n, float), "Bi": np.asarray(Bi, float),
               "delta": np.asarray(delta, float), "theta": THETA_Y}
     values = {"Fx": Fx, "Fz": Fz, "D": D, "energy_gap": energy_gap, "converged": converged,
               "iterations": iterations, "seconds": seconds, "r_yield": r_yield,
               "R_outer": R_outer}
+    shape = np.shape(Fx)
+    values["Fx_error"] = np.broadcast_to(np.asarray(Fx_error, float), shape)
+    values["Fz_error"] = np.broadcast_to(np.asarray(Fz_error, float), shape)
     dtypes = {"converged": np.int8, "iterations": np.int64}
     data_vars = {
         k: (SCHEMA[k][0], np.asarray(v, dtype=dtypes.get(k, float))) for k, v in values.items()
@@ -87,14 +95,10 @@ def make_table(
 def point_record(sol: CylinderSolution) -> xr.Dataset:
     """One solve as a table with length-1 ``n``, ``Bi``, ``delta`` dims.
 
-    ``r_yield`` is resampled linearly onto :data:`THETA_Y` when ``sol.theta``
-    differs (NaN, "yielded up to R", propagates to the neighbouring samples).
+    ``sol.r_yield`` is sampled on :data:`THETA_Y` (the CylinderSolution convention).
     Attributes: provenance, ``method``, the solver's stop ``reason`` and ``grid``.
     """
-    theta = np.asarray(sol.theta, float)
-    r_y = np.asarray(sol.r_yield, float)
-    if theta.shape != THETA_Y.shape or not np.allclose(theta, THETA_Y, atol=1e-12):
-        r_y = np.interp(THETA_Y, theta, r_y)
+    r_y = _r_yield_on_theta_y(sol)
 
     def cell(x: float) -> np.ndarray:
         return np.full((1, 1, 1), x)
@@ -106,7 +110,8 @@ def point_record(sol: CylinderSolution) -> xr.Dataset:
         Fx=cell(sol.Fx), Fz=cell(sol.Fz), D=cell(sol.D), energy_gap=cell(sol.energy_gap),
         converged=cell(int(bool(sol.converged))), iterations=cell(sol.iterations),
         seconds=cell(sol.seconds), r_yield=r_y.reshape(1, 1, 1, -1),
-        R_outer=cell(float(np.asarray(sol.r)[-1])), attrs=attrs,
+        R_outer=cell(float(np.asarray(sol.r)[-1])), Fx_error=cell(sol.Fx_error),
+        Fz_error=cell(sol.Fz_error), attrs=attrs,
     )
 
 
@@ -119,21 +124,33 @@ FIELDS_SCHEMA: dict[str, tuple[tuple[str, ...], str, str]] = {
     "w": (("r", "theta"), "axial velocity", "1"),
     "gammadot": (("r", "theta"), "strain-rate invariant (2.2b)", "1"),
     "tau": (("r", "theta"), "stress invariant", "1"),
-    "r_yield": (("theta",), "outer yield radius r_y(theta) / cylinder radius", "1"),
+    "theta_y": (("theta_y",), "azimuth of the yield-radius samples from the +x direction", "rad"),
+    "r_yield": (("theta_y",), "outer yield radius r_y(theta) / cylinder radius", "1"),
 }
+
+
+def _r_yield_on_theta_y(sol: CylinderSolution) -> np.ndarray:
+    """``sol.r_yield`` checked to lie on :data:`THETA_Y`."""
+    r_y = np.asarray(sol.r_yield, float)
+    if r_y.shape != THETA_Y.shape:
+        raise TableError(f"r_yield must be sampled on THETA_Y ({THETA_Y.size} azimuths); "
+                         f"got shape {r_y.shape} from method {sol.method!r}")
+    return r_y
 
 
 def fields_record(sol: CylinderSolution) -> xr.Dataset:
     """The full fields of one solve (figure 9; docs/architecture.md "Field files").
 
-    Variables u, v, w, gammadot, tau on (r, theta) and r_yield on theta, as in
+    Variables u, v, w, gammadot, tau on (r, theta) and r_yield on theta_y = THETA_Y, as in
     :class:`~vpswim.cylinder.solution.CylinderSolution`; attributes n, Bi, delta, Fx,
     Fz, D, energy_gap, converged (0/1), method, reason and provenance.
     """
     data = {k: (dims, np.asarray(getattr(sol, k), float))
-            for k, (dims, _, _) in FIELDS_SCHEMA.items() if k not in ("r", "theta")}
+            for k, (dims, _, _) in FIELDS_SCHEMA.items()
+            if k not in ("r", "theta", "theta_y", "r_yield")}
+    data["r_yield"] = (("theta_y",), _r_yield_on_theta_y(sol))
     ds = xr.Dataset(data, coords={"r": np.asarray(sol.r, float),
-                                  "theta": np.asarray(sol.theta, float)})
+                                  "theta": np.asarray(sol.theta, float), "theta_y": THETA_Y})
     for name, (_, long_name, units) in FIELDS_SCHEMA.items():
         ds[name].attrs.update(long_name=long_name, units=units)
     ds.attrs.update(

@@ -22,7 +22,7 @@ METHODS: dict[str, str] = {
     "alg2": "vpswim.cylinder.alg2",
     "conic": "vpswim.cylinder.conic",
 }
-DEFAULT_METHOD = "alg2"
+DEFAULT_METHOD = "conic"
 N_RANGE = (0.2, 3.0)
 BI_RANGE = (0.0, 2.0**16)
 

@@ -312,4 +312,6 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "wall_fraction": spec["wall"], "R": R,
               "h_wall": float(disc.r[1] - disc.r[0]),
               "quadrature": spec["quadrature"], **grid_extra},
+        Fx_error=grid_extra.get("Fx_error_estimate", math.nan),
+        Fz_error=grid_extra.get("Fz_error_estimate", math.nan),
     )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -43,10 +44,15 @@ class CylinderSolution:
         azimuthal and axial velocity, strain-rate invariant (2.2b) and stress
         invariant. ``gammadot == 0`` exactly in plugs.
     r_yield
-        Outer yield radius r_y(theta) on ``theta``: the radius beyond which the
-        fluid is a rigid plug at rest. NaN where the yielded zone reaches R.
+        Outer yield radius r_y(theta) sampled on ``vpswim.table.THETA_Y``
+        (``linspace(0, pi, 33)``, whatever the solver's own ``theta``): the radius
+        beyond which the fluid is a rigid plug at rest. NaN where the yielded zone
+        reaches R.
     grid
         Free-form description of the grid (sizes, R, grading) for reports.
+    Fx_error, Fz_error
+        The method's own estimate of the discretisation error of Fx, Fz (e.g. the
+        size of a Richardson correction); NaN when the method gives none.
     """
 
     n: float
@@ -71,6 +77,8 @@ class CylinderSolution:
     tau: np.ndarray
     r_yield: np.ndarray
     grid: dict = field(default_factory=dict)
+    Fx_error: float = math.nan
+    Fz_error: float = math.nan
 
     @property
     def plug(self) -> np.ndarray:
@@ -93,5 +101,7 @@ class CylinderSolution:
             "iterations": int(self.iterations),
             "seconds": self.seconds,
             "method": self.method,
+            "Fx_error": self.Fx_error,
+            "Fz_error": self.Fz_error,
             "grid": self.grid,
         }

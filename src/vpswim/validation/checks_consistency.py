@@ -109,6 +109,12 @@ def convergence(inp: Inputs) -> list[Check]:
                 "the exact (A8) (cylinder.axial_exact) bounds the discretisation error there")
         rel = (np.hypot(ds["Fx_error"].values, ds["Fz_error"].values)
                / np.hypot(ds["Fx"].values, ds["Fz"].values))
+        if np.isnan(rel).all():
+            return error.not_checked(
+                f"the table carries no per-point error estimate (the solver "
+                f"{ds.attrs.get('method', '?')!r} gave none: Fx_error, Fz_error are NaN); "
+                "the delta = 0 column against the exact (A8) "
+                "bounds the discretisation error there")
         worst = np.unravel_index(int(np.nanargmax(rel)), rel.shape)
         value = float(rel[worst])
         note = (f"|(Fx_error, Fz_error)| / |F|; worst at {_where(ds, worst)}; "
