@@ -60,9 +60,9 @@ def test_energy_identity_and_plug_at_rest():
 def test_symmetries_through_dispatcher():
     """Fx(-delta) = -Fx(delta), Fz(pi - delta) = -Fz(delta) and mirrored fields."""
     delta = 0.6
-    base = solve_cylinder(1.0, 1.0, delta, resolution="coarse")
-    mirrored = solve_cylinder(1.0, 1.0, -delta, resolution="coarse")
-    reversed_ = solve_cylinder(1.0, 1.0, math.pi - delta, resolution="coarse")
+    base, mirrored, reversed_ = (solve_cylinder(1.0, 1.0, d, method="alg2", resolution="coarse")
+                                 for d in (delta, -delta, math.pi - delta))
+    assert base.method == "alg2"
     assert mirrored.Fx == -base.Fx and mirrored.Fz == base.Fz
     # pi - delta reduces to delta up to rounding
     assert reversed_.Fx == pytest.approx(base.Fx, rel=1e-8)
