@@ -95,7 +95,7 @@ def test_point_record_from_a_hand_built_solution():
     for name in ("Fx", "Fz", "D", "energy_gap", "iterations", "seconds"):
         assert rec[name].item() == getattr(sol, name)
     assert rec["converged"].dtype == np.int8 and rec["converged"].item() == 1
-    assert rec["R_outer"].item() == sol.r[-1]
+    assert rec["R_outer"].item() == sol.grid["R"]
     # r_yield is sampled on THETA_Y whatever the fields' azimuths (17 here): stored as is
     np.testing.assert_array_equal(rec["r_yield"].values.ravel(), sol.r_yield)
     np.testing.assert_allclose(sol.r_yield, synthetic_r_yield(0.3, 1.0, 2.0))

@@ -63,4 +63,6 @@ def require_choice(name: str, value: str, choices: tuple[str, ...] | list[str]) 
 def _interval(lo: float | None, hi: float | None, lo_open: bool, hi_open: bool) -> str:
     left = "(" if (lo is None or lo_open) else "["
     right = ")" if (hi is None or hi_open) else "]"
-    return f"{left}{'-inf' if lo is None else f'{lo:g}'}, {'inf' if hi is None else f'{hi:g}'}{right}"
+    low = "-inf" if lo is None else f"{lo:g}"
+    high = "inf" if hi is None else f"{hi:g}"
+    return f"{left}{low}, {high}{right}"

@@ -110,7 +110,7 @@ def point_record(sol: CylinderSolution) -> xr.Dataset:
         Fx=cell(sol.Fx), Fz=cell(sol.Fz), D=cell(sol.D), energy_gap=cell(sol.energy_gap),
         converged=cell(int(bool(sol.converged))), iterations=cell(sol.iterations),
         seconds=cell(sol.seconds), r_yield=r_y.reshape(1, 1, 1, -1),
-        R_outer=cell(float(np.asarray(sol.r)[-1])), Fx_error=cell(sol.Fx_error),
+        R_outer=cell(float(sol.grid.get("R", np.asarray(sol.r)[-1]))), Fx_error=cell(sol.Fx_error),
         Fz_error=cell(sol.Fz_error), attrs=attrs,
     )
 

@@ -37,8 +37,10 @@ class CylinderSolution:
     method
         Name of the method (``"alg2"``, ``"conic"``, ``"axial"`` ...).
     r, theta
-        Grid nodes: radii (1 = the wall, ``r[-1]`` the outer radius R) and
-        azimuths in [0, pi] (the y -> -y symmetry is used; theta = 0 is +x).
+        Where the fields are sampled: radii (method-dependent: nodes from the wall
+        r = 1 to R, or interior quadrature points) and azimuths in [0, pi] (the
+        y -> -y symmetry is used; theta = 0 is +x). The domain's outer radius R is
+        ``grid["R"]``.
     u, v, w, gammadot, tau
         Fields on the (r, theta) grid, shape (len(r), len(theta)): radial,
         azimuthal and axial velocity, strain-rate invariant (2.2b) and stress
