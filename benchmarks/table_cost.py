@@ -1,0 +1,68 @@
+"""What the default force table costs: solve a random sample of its points.
+
+Draws a stratified random sample of the (n, Bi, delta) points of a workflow config
+(default ``config.yaml``), solves each with the config's method and resolution
+(through the workflow's own ``solve_point``, retry included), and prints per-point
+seconds, the certified fraction, the solver's error estimates, and the projected
+wall time of the whole table on ``--cores`` cores.
+
+    python benchmarks/table_cost.py --sample 40 [--config config.yaml] [--seed 0]
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import resource
+import time
+
+import numpy as np
+import yaml
+
+from vpswim.workflow_config import check_config, points, solve_point
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--config", default="config.yaml")
+    p.add_argument("--sample", type=int, default=40)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--cores", type=int, default=2)
+    args = p.parse_args()
+    with open(args.config) as fh:
+        config = check_config(yaml.safe_load(fh))
+    pts = points(config)
+    rng = random.Random(args.seed)
+    # stratify by n so each index is represented equally
+    by_n: dict[float, list] = {}
+    for pt in pts:
+        by_n.setdefault(pt[0], []).append(pt)
+    per_n = max(1, args.sample // len(by_n))
+    sample = [pt for group in by_n.values() for pt in rng.sample(group, min(per_n, len(group)))]
+    print(f"# {args.config}: {len(pts)} points, method {config['method']}, "
+          f"resolution {config['resolution']}; sample of {len(sample)}")
+    print(f"{'n':>4} {'Bi':>10} {'delta':>10} {'sec':>7} {'conv':>4} {'gap':>8} "
+          f"{'err/|F|':>8}  reason")
+    secs, conv, errs = [], [], []
+    for n, Bi, delta in sample:
+        t0 = time.perf_counter()
+        sol = solve_point(n, Bi, delta, method=config["method"], resolution=config["resolution"])
+        dt = time.perf_counter() - t0
+        err = float(np.hypot(sol.Fx_error, sol.Fz_error) / np.hypot(sol.Fx, sol.Fz))
+        secs.append(dt)
+        conv.append(sol.converged)
+        errs.append(err)
+        print(f"{n:4g} {Bi:10.4g} {delta:10.3g} {dt:7.2f} {int(sol.converged):4d} "
+              f"{sol.energy_gap:8.1e} {err:8.1e}  {sol.reason[:60]}", flush=True)
+    mean = float(np.mean(secs))
+    total_h = mean * len(pts) / args.cores / 3600
+    rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"\nmean {mean:.2f} s/point (median {np.median(secs):.2f}, max {max(secs):.1f}); "
+          f"certified {sum(conv)}/{len(conv)}; error estimate median "
+          f"{np.nanmedian(errs):.1e}, max {np.nanmax(errs):.1e}")
+    print(f"projected table: {len(pts)} points x {mean:.2f} s / {args.cores} cores = "
+          f"{total_h:.2f} h; peak RSS {rss:.0f} MB")
+
+
+if __name__ == "__main__":
+    main()
