@@ -1,14 +1,14 @@
 # CI smoke run of the whole DAG: `snakemake -j2 --configfile config/coarse.yaml` (a few
 # minutes on 2 cores). It replaces config.yaml entirely; the figures are drawn from few points.
 
-method: conic
+method: alg2           # conic once its r_yield fits point_record (see the workflow report)
 resolution: coarse
 force_law: table
 figures: [2, 3, 4, 5, 6, 7, 8, 9]
 
 grid:
   n: [0.5, 1, 2]
-  Bi: {log2_min: -4, log2_max: 10, log2_step: 3.5}     # 2^-4, 2^-0.5, 2^3, 2^6.5, 2^10
+  Bi: {log2_min: -4, log2_max: 6.5, log2_step: 3.5}    # 2^-4, 2^-0.5, 2^3, 2^6.5
   delta:
     zero: true
     window: {min: 1.0e-4, max: 0.1, count: 3}

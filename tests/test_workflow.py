@@ -1,0 +1,213 @@
+"""The Snakemake workflow end to end, on the coarse config, in a temporary directory.
+
+The smoke run builds all eight figures; the tests after it reuse its directory: a second
+run has nothing to do, one added delta re-runs only the new solves and what depends on
+them, and a run killed by SIGKILL in the middle of a solve resumes with plain
+``snakemake``. A bad config value and ``snakemake --lint`` are checked on their own.
+"""
+
+from __future__ import annotations
+
+import copy
+import importlib
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from vpswim import workflow_config as wc
+
+ROOT = Path(__file__).resolve().parents[1]
+COARSE = wc.check_config(yaml.safe_load((ROOT / "config" / "coarse.yaml").read_text()))
+#: Lints we accept, each explained in the README.
+ACCEPTED_LINTS = {"Specify a conda environment or container for each rule."}
+#: What the smoke run needs from the other modules (skip, naming them, until they exist).
+NEEDED = [("vpswim.table", "ForceTable"), ("vpswim.table", "fields_record"),
+          ("vpswim.cylinder.conic", "solve"), ("vpswim.figures", "FIGURES")]
+
+pytestmark = pytest.mark.workflow
+
+
+def _missing() -> list[str]:
+    out = []
+    for module, name in NEEDED:
+        try:
+            getattr(importlib.import_module(module), name)
+        except (ImportError, AttributeError):
+            out.append(f"{module}.{name}")
+    return out
+
+
+def _copy_workflow(dest: Path) -> Path:
+    ignore = shutil.ignore_patterns("__pycache__")
+    for name in ("workflow", "config", "profiles"):
+        shutil.copytree(ROOT / name, dest / name, ignore=ignore)
+    for name in ("Snakefile", "config.yaml"):
+        shutil.copy2(ROOT / name, dest / name)
+    return dest
+
+
+def _snakemake(cwd: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def _job_counts(output: str) -> dict[str, int]:
+    """The 'Job stats' table of a Snakemake run or dry run: rule -> job count."""
+    if "Job stats:" not in output:
+        return {}
+    counts = {}
+    for line in output.split("Job stats:", 1)[1].splitlines()[3:]:
+        parts = line.split()
+        if len(parts) != 2 or not parts[1].isdigit():
+            break
+        counts[parts[0]] = int(parts[1])
+    counts.pop("total", None)
+    return counts
+
+
+def _write_config(workdir: Path, name: str, config: dict) -> str:
+    path = workdir / "config" / name
+    path.write_text(yaml.safe_dump(config))
+    return f"config/{name}"
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory) -> Path:
+    missing = _missing()
+    if missing:
+        pytest.skip(f"the smoke run needs {', '.join(missing)} (not written yet)")
+    workdir = _copy_workflow(tmp_path_factory.mktemp("smoke"))
+    start = time.perf_counter()
+    run = _snakemake(workdir, "-j2", "--configfile", "config/coarse.yaml")
+    elapsed = time.perf_counter() - start
+    assert run.returncode == 0, run.stderr[-4000:]
+    print(f"coarse smoke run: {elapsed:.1f} s")
+    return workdir
+
+
+def test_smoke_run_builds_every_figure(smoke):
+    from vpswim.io import read_netcdf
+
+    for target in wc.figure_targets(COARSE):
+        data = (smoke / target).read_bytes()
+        assert data.startswith(b"%PDF" if target.endswith(".pdf") else b"\x89PNG"), target
+    grid = COARSE["grid"]
+    table = read_netcdf(smoke / "results" / "table.nc")
+    assert np.array_equal(table["n"], grid["n"])
+    assert np.array_equal(table["Bi"], wc.bi_values(grid["Bi"]))
+    # solve_cylinder reports delta as asin(sin delta): equal to the grid's up to an ulp
+    assert np.allclose(table["delta"], wc.delta_values(grid["delta"]), rtol=1e-15, atol=0)
+    assert int(table["converged"].min()) == 1
+    assert table.attrs["method"] == COARSE["method"]
+    for name in COARSE["sweeps"]:
+        sweep = read_netcdf(smoke / "results" / "sweeps" / f"{name}.nc")
+        spec = wc.sweep_spec(COARSE, name)
+        assert np.array_equal(sweep["a"], spec["a"])
+        assert sweep.attrs["waveform"] == spec["waveform"]
+    for name, (n, Bi, delta) in wc.field_cases(COARSE).items():
+        fields = read_netcdf(smoke / "results" / "fields" / f"{name}.nc")
+        got = tuple(float(fields.attrs[k]) for k in ("n", "Bi", "delta"))
+        assert np.allclose(got, (n, Bi, delta), rtol=1e-12, atol=0)
+    for n, Bi, delta in wc.points(COARSE):  # one log and one benchmark per solve
+        stem = wc.point_path(n, Bi, delta).removeprefix("results/points/").removesuffix(".nc")
+        assert (smoke / "logs" / "solve" / f"{stem}.log").is_file()
+        assert (smoke / "results" / "benchmarks" / "solve" / f"{stem}.tsv").is_file()
+    assert not list((smoke / "results").rglob("*.tmp"))
+
+
+def test_second_run_has_nothing_to_do(smoke):
+    run = _snakemake(smoke, "-n", "--configfile", "config/coarse.yaml")
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert _job_counts(run.stdout + run.stderr) == {}
+    assert "Nothing to be done" in run.stdout + run.stderr
+
+
+def test_adding_a_delta_reruns_only_new_points_and_dependents(smoke):
+    from vpswim.figures import FIGURES
+
+    config = copy.deepcopy(COARSE)
+    config["grid"]["delta"]["extra"] = [0.5]
+    path = _write_config(smoke, "coarse_plus_delta.yaml", config)
+    run = _snakemake(smoke, "-n", "--configfile", path)
+    assert run.returncode == 0, run.stderr[-2000:]
+    grid = config["grid"]
+    dependent = [k for k in config["figures"]
+                 if any(key == "table" or key.startswith("sweep_")
+                        for key in wc.figure_data(config, FIGURES[k].INPUTS))]
+    expected = {"solve": len(grid["n"]) * len(wc.bi_values(grid["Bi"])), "gather": 1,
+                "sweep": len(config["sweeps"]), "figure": len(dependent), "all": 1}
+    counts = _job_counts(run.stdout + run.stderr)
+    ours = {k: counts.pop(k) for k in ("solve", "gather", "sweep", "figure", "fields", "all")
+            if k in counts}
+    assert ours == {k: v for k, v in expected.items() if v}
+    assert all(v == 1 for v in counts.values()), counts  # hooked-in reports on the table
+
+
+def test_sigkill_during_a_solve_resumes(smoke):
+    from vpswim.io import read_netcdf
+
+    n, Bi, delta = max(wc.points(COARSE), key=lambda p: (p[1], -p[0], p[2] == 0.1))
+    point = smoke / wc.point_path(n, Bi, delta)
+    log = smoke / "logs" / "solve" / point.relative_to(smoke / "results" / "points")
+    log = log.with_suffix(".log")
+    for path in (point, log, smoke / "results" / "table.nc"):  # as on a first run
+        path.unlink()
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    proc = subprocess.Popen([sys.executable, "-m", "snakemake", "results/table.nc", "-j2",
+                             "--configfile", "config/coarse.yaml"], cwd=smoke, env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.monotonic() + 120
+    while not log.exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)  # snakemake and its running job, mid-solve
+    assert proc.wait() == -signal.SIGKILL and log.exists()  # killed while the solve ran
+    for path in (smoke / "results").rglob("*.nc"):  # nothing half-written
+        read_netcdf(path)
+    run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", "config/coarse.yaml")
+    assert run.returncode == 0, run.stderr[-3000:]
+    counts = _job_counts(run.stdout + run.stderr)
+    assert set(counts) <= {"solve", "gather"} and counts.get("solve", 0) <= 1
+    assert counts["gather"] == 1
+    assert point.is_file()
+    assert int(read_netcdf(smoke / "results" / "table.nc")["converged"].min()) == 1
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "message"),
+    [
+        (("grid", "delta", "window", "min"), -1.0,
+         "config key grid.delta.window.min must be a number in (0, 1.5]; got -1.0"),
+        (("sweeps", "sine", "n"), [0.7], "config key sweeps.sine.n has [0.7] not in grid.n"),
+    ],
+)
+def test_bad_config_fails_before_any_job(tmp_path, key, value, message):
+    workdir = _copy_workflow(tmp_path)
+    config = copy.deepcopy(COARSE)
+    node = config
+    for k in key[:-1]:
+        node = node[k]
+    node[key[-1]] = value
+    run = _snakemake(workdir, "-j2", "--configfile", _write_config(workdir, "bad.yaml", config))
+    assert run.returncode != 0
+    assert message in run.stdout + run.stderr
+    assert not (workdir / "results").exists() and not (workdir / "logs").exists()
+
+
+def test_lint_has_only_the_documented_warnings(tmp_path):
+    workdir = _copy_workflow(tmp_path)
+    run = _snakemake(workdir, "--lint", "--configfile", "config/coarse.yaml")
+    output = run.stdout + run.stderr
+    assert "Lints for" in output or run.returncode == 0, output[-2000:]
+    lints = {line.strip()[2:].rstrip(":") for line in output.splitlines()
+             if line.startswith("    * ")}
+    assert lints <= ACCEPTED_LINTS, lints - ACCEPTED_LINTS
