@@ -2,10 +2,11 @@
 
 ``tests/slurm/cluster.sh up`` installs munge and SLURM from Debian if missing and starts
 munged, slurmctld and slurmd on loopback; the workflow then runs with
-``--profile profiles/slurm`` to all figures. The jobs must have gone through SLURM (their
-job ids in Snakemake's log, completed in ``scontrol``, every solve inside a batched SLURM
-job, the local rules not submitted), and the force table must equal the one of a local
-run of the same config to rounding. ``cluster.sh down`` stops every daemon afterwards.
+``--workflow-profile profiles/slurm`` to all figures. The jobs must have gone through
+SLURM (their job ids in Snakemake's log, completed in ``scontrol``, every solve inside a
+batched SLURM job, the local rules not submitted), and the force table must equal to
+rounding the one of a local run of the same config, which runs alongside to save time.
+``cluster.sh down`` stops every daemon afterwards.
 """
 
 from __future__ import annotations
@@ -44,15 +45,32 @@ pytestmark = [
 ]
 
 
-def _run(cmd: list[str], cwd: Path, limit: float) -> subprocess.CompletedProcess:
-    """Run `cmd` under `timeout -k` (SIGTERM at `limit`, SIGKILL 15 s later)."""
+def _start_snakemake(cwd: Path, *args: str) -> subprocess.Popen:
+    """Start Snakemake in `cwd` under `timeout -k` (SIGTERM at RUN_LIMIT, SIGKILL 15 s on),
+    its output to cwd/snakemake.out."""
     env = {**os.environ, "MPLBACKEND": "Agg"}
-    return subprocess.run(["timeout", "-k", "15", str(int(limit)), *cmd], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=limit + 30)
+    with open(cwd / "snakemake.out", "w") as out:
+        return subprocess.Popen(["timeout", "-k", "15", str(RUN_LIMIT), sys.executable, "-m",
+                                 "snakemake", *args], cwd=cwd, env=env, stdout=out,
+                                stderr=subprocess.STDOUT)
 
 
-def _snakemake(cwd: Path, *args: str) -> subprocess.CompletedProcess:
-    return _run([sys.executable, "-m", "snakemake", *args], cwd, RUN_LIMIT)
+def _finish(proc: subprocess.Popen, cwd: Path) -> str:
+    """Wait for a run of :func:`_start_snakemake`; its output, asserting success."""
+    proc.wait(timeout=RUN_LIMIT + 30)
+    output = (cwd / "snakemake.out").read_text()
+    assert proc.returncode == 0, f"exit {proc.returncode}\n{output[-8000:]}"
+    return output
+
+
+def _stop(proc: subprocess.Popen) -> None:
+    if proc.poll() is None:
+        proc.terminate()  # `timeout` passes SIGTERM on to Snakemake
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
 
 
 def _copy_workflow(dest: Path) -> Path:
@@ -72,8 +90,7 @@ def _coarse_config(workdir: Path) -> dict:
 
 
 def _failed(proc: subprocess.CompletedProcess) -> str:
-    return f"exit {proc.returncode}\n--- stdout\n{proc.stdout[-3000:]}\n--- stderr\n" \
-           f"{proc.stderr[-6000:]}"
+    return f"exit {proc.returncode}\n{proc.stdout[-3000:]}\n{proc.stderr[-6000:]}"
 
 
 @pytest.fixture(scope="module")
@@ -95,21 +112,34 @@ def cluster(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def slurm_run(cluster, tmp_path_factory):
-    """The coarse workflow to all figures through the slurm executor."""
-    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "slurm")
-    proc = _snakemake(workdir, "--workflow-profile", "profiles/slurm", "--configfile", COARSE,
-                      "--slurm-keep-successful-logs")
-    assert proc.returncode == 0, _failed(proc)
-    return workdir, proc.stdout + proc.stderr
+def local_run(tmp_path_factory):
+    """A local run of the same config to results/table.nc (the default profile, -j2),
+    started first so that it overlaps the cluster's set-up and the SLURM run."""
+    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "local")
+    proc = _start_snakemake(workdir, "results/table.nc", "--configfile", COARSE)
+    try:
+        yield workdir, proc
+    finally:
+        _stop(proc)
 
 
 @pytest.fixture(scope="module")
-def local_table(tmp_path_factory) -> Path:
-    """results/table.nc of a local run of the same config (the default profile, -j2)."""
-    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "local")
-    proc = _snakemake(workdir, "results/table.nc", "--configfile", COARSE)
-    assert proc.returncode == 0, _failed(proc)
+def slurm_run(local_run, cluster, tmp_path_factory):
+    """The coarse workflow to all figures through the slurm executor."""
+    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "slurm")
+    proc = _start_snakemake(workdir, "--workflow-profile", "profiles/slurm",
+                            "--configfile", COARSE, "--slurm-keep-successful-logs")
+    try:
+        return workdir, _finish(proc, workdir)
+    finally:
+        _stop(proc)
+
+
+@pytest.fixture(scope="module")
+def local_table(local_run) -> Path:
+    """results/table.nc of the local run."""
+    workdir, proc = local_run
+    _finish(proc, workdir)
     return workdir / "results" / "table.nc"
 
 
