@@ -1,7 +1,7 @@
 # CI smoke run of the whole DAG: `snakemake -j2 --configfile config/coarse.yaml` (a few
 # minutes on 2 cores). It replaces config.yaml entirely; the figures are drawn from few points.
 
-method: alg2           # conic once its r_yield fits point_record (see the workflow report)
+method: conic
 resolution: coarse
 force_law: table
 figures: [2, 3, 4, 5, 6, 7, 8, 9]
