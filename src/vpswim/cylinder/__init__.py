@@ -69,7 +69,10 @@ def solve_cylinder(
     require_choice("method", method, tuple(METHODS))
     sx = 1.0 if math.sin(delta) >= 0 else -1.0
     sz = 1.0 if math.cos(delta) >= -1e-300 else -1.0
-    reduced = math.asin(min(1.0, abs(math.sin(delta))))
+    if 0.0 <= delta <= 0.5 * math.pi:
+        reduced = delta  # exactly as given: table coordinates must not move by an ulp
+    else:
+        reduced = math.asin(min(1.0, abs(math.sin(delta))))
     module = importlib.import_module(METHODS[method])
     try:
         sol = module.solve(n, Bi, reduced, resolution=resolution, tol=tol, warm_start=warm_start)
