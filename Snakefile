@@ -49,11 +49,8 @@ include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/figures.smk"
 
 
-# Hook for the validation report: once workflow/rules/validation.smk exists it is included
-# here, defines the rule for results/validation.md and appends that file to TARGETS.
-if Path(workflow.basedir, "workflow/rules/validation.smk").exists():
-
-    include: "workflow/rules/validation.smk"
+# The validation report (results/validation.md, .csv) appends itself to TARGETS.
+include: "workflow/rules/validation.smk"
 
 
 rule all:
