@@ -44,6 +44,15 @@ wildcard_constraints:
     N=r"[2-9]",
 
 
+# Cheap rules run where Snakemake runs, never as cluster jobs (profiles/slurm).
+localrules:
+    all,
+    gather,
+    sweep,
+    figure,
+    validation,
+
+
 include: "workflow/rules/table.smk"
 include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/figures.smk"
