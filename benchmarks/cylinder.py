@@ -6,7 +6,9 @@ Usage::
                                   [--cases n1_Bi10_perp,...] [--no-double]
 
 For each case and method it prints iterations, seconds, Fx, Fz, the energy
-gap, the peak memory of the solve (tracemalloc) and the relative change of
+gap, the peak resident memory of the process that ran the solve (each solve runs
+in a fresh process, so the figure includes Clarabel's native memory and the
+interpreter with vpswim imported) and the relative change of
 (Fx, Fz) when the resolution is doubled. With two or more methods it also
 prints, per case, the time ratio and the relative force difference of each
 method against the first, and the median and total time ratios.
@@ -16,10 +18,11 @@ from __future__ import annotations
 
 import argparse
 import math
+import multiprocessing
+import resource
 import statistics
 import sys
 import time
-import tracemalloc
 
 from vpswim.cylinder import METHODS, solve_cylinder
 
@@ -46,15 +49,19 @@ def doubled(resolution: str | int) -> str | int | None:
     return DOUBLED.get(resolution)
 
 
-def run(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
-    """One solve with its wall time and peak traced memory."""
-    tracemalloc.start()
+def _solve(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
+    """One solve in this process: the solution, its wall time and the process's peak RSS."""
     start = time.perf_counter()
     sol = solve_cylinder(*case, method=method, resolution=resolution)
     seconds = time.perf_counter() - start
-    peak = tracemalloc.get_traced_memory()[1]
-    tracemalloc.stop()
-    return {"sol": sol, "seconds": seconds, "peak_MB": peak / 2**20}
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
+    return {"sol": sol, "seconds": seconds, "peak_MB": peak}
+
+
+def run(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
+    """One solve in a fresh process (untraced timing; peak RSS that sees native memory)."""
+    with multiprocessing.get_context("spawn").Pool(1) as pool:
+        return pool.apply(_solve, (method, case, resolution))
 
 
 def rel_change(a, b) -> float:
