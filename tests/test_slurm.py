@@ -14,7 +14,6 @@ from __future__ import annotations
 import importlib.util
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -23,6 +22,7 @@ import numpy as np
 import pytest
 import xarray as xr
 import yaml
+from workflow_copy import copy_workflow
 
 wc = pytest.importorskip("vpswim.workflow_config")
 
@@ -73,16 +73,6 @@ def _stop(proc: subprocess.Popen) -> None:
             proc.wait()
 
 
-def _copy_workflow(dest: Path) -> Path:
-    dest.mkdir(parents=True)
-    ignore = shutil.ignore_patterns("__pycache__")
-    for name in ("workflow", "config", "profiles"):
-        shutil.copytree(ROOT / name, dest / name, ignore=ignore)
-    for name in ("Snakefile", "config.yaml"):
-        shutil.copy2(ROOT / name, dest / name)
-    return dest
-
-
 def _coarse_config(workdir: Path) -> dict:
     """The coarse config with the schema's defaults filled in."""
     schema = workdir / "workflow" / "schemas" / "config.schema.yaml"
@@ -115,7 +105,7 @@ def cluster(tmp_path_factory):
 def local_run(tmp_path_factory):
     """A local run of the same config to results/table.nc (the default profile, -j2),
     started first so that it overlaps the cluster's set-up and the SLURM run."""
-    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "local")
+    workdir = copy_workflow(tmp_path_factory.mktemp("wf") / "local")
     proc = _start_snakemake(workdir, "results/table.nc", "--configfile", COARSE)
     try:
         yield workdir, proc
@@ -126,7 +116,7 @@ def local_run(tmp_path_factory):
 @pytest.fixture(scope="module")
 def slurm_run(local_run, cluster, tmp_path_factory):
     """The coarse workflow to all figures through the slurm executor."""
-    workdir = _copy_workflow(tmp_path_factory.mktemp("wf") / "slurm")
+    workdir = copy_workflow(tmp_path_factory.mktemp("wf") / "slurm")
     proc = _start_snakemake(workdir, "--workflow-profile", "profiles/slurm",
                             "--configfile", COARSE, "--slurm-keep-successful-logs")
     try:

@@ -11,7 +11,6 @@ from __future__ import annotations
 import copy
 import importlib
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -21,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from workflow_copy import copy_workflow
 
 from vpswim import workflow_config as wc
 
@@ -43,15 +43,6 @@ def _missing() -> list[str]:
         except (ImportError, AttributeError):
             out.append(f"{module}.{name}")
     return out
-
-
-def _copy_workflow(dest: Path) -> Path:
-    ignore = shutil.ignore_patterns("__pycache__")
-    for name in ("workflow", "config", "profiles"):
-        shutil.copytree(ROOT / name, dest / name, ignore=ignore)
-    for name in ("Snakefile", "config.yaml"):
-        shutil.copy2(ROOT / name, dest / name)
-    return dest
 
 
 def _snakemake(cwd: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
@@ -85,7 +76,7 @@ def smoke(tmp_path_factory) -> Path:
     missing = _missing()
     if missing:
         pytest.skip(f"the smoke run needs {', '.join(missing)} (not written yet)")
-    workdir = _copy_workflow(tmp_path_factory.mktemp("smoke"))
+    workdir = copy_workflow(tmp_path_factory.mktemp("smoke"))
     start = time.perf_counter()
     run = _snakemake(workdir, "-j2", "--configfile", "config/coarse.yaml")
     elapsed = time.perf_counter() - start
@@ -191,7 +182,7 @@ def test_sigkill_during_a_solve_resumes(smoke):
     ],
 )
 def test_bad_config_fails_before_any_job(tmp_path, key, value, message):
-    workdir = _copy_workflow(tmp_path)
+    workdir = copy_workflow(tmp_path)
     config = copy.deepcopy(COARSE)
     node = config
     for k in key[:-1]:
@@ -204,7 +195,7 @@ def test_bad_config_fails_before_any_job(tmp_path, key, value, message):
 
 
 def test_lint_has_only_the_documented_warnings(tmp_path):
-    workdir = _copy_workflow(tmp_path)
+    workdir = copy_workflow(tmp_path)
     run = _snakemake(workdir, "--lint", "--configfile", "config/coarse.yaml")
     output = run.stdout + run.stderr
     assert "Lints for" in output or run.returncode == 0, output[-2000:]
