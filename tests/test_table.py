@@ -440,14 +440,15 @@ def test_vectorised_pchip_matches_scipy():
     """The private monotone-cubic helpers reproduce scipy's PchipInterpolator."""
     from scipy.interpolate import PchipInterpolator
 
-    from vpswim.table import _local_pchip, _pchip_eval, _pchip_slopes
+    from vpswim.table import _local_pchip, _pchip_coefficients, _pchip_eval, _pchip_slopes
 
     rng = np.random.default_rng(7)
     x = np.sort(rng.uniform(0, 5, 9))
     y = np.cumsum(rng.normal(size=(9, 3)), axis=0)  # three columns, non-monotone
     xq = rng.uniform(x[0], x[-1], 200)
     ref = PchipInterpolator(x, y, axis=0)(xq)  # (200, 3)
-    got = _pchip_eval(x, y, _pchip_slopes(x, y), np.repeat(xq[:, None], 3, axis=1))
+    c = _pchip_coefficients(x, y, _pchip_slopes(x, y))
+    got = _pchip_eval(x, c, np.repeat(xq[:, None], 3, axis=1))
     np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12)
     k = np.clip(np.searchsorted(x, xq, side="right") - 1, 0, x.size - 2)
     stencil = y[np.clip(k[:, None] + np.arange(-1, 3), 0, x.size - 1)]  # (200, 4, 3)

@@ -326,14 +326,16 @@ class ForceTable:
         on_x, on_z = delta > 0, delta < np.pi / 2 - 1e-12
         self._check_finite(q_x[..., on_x], good[..., on_x], "Fx", "< 0 for delta > 0")
         self._check_finite(q_z[..., on_z], good[..., on_z], "Fz", "< 0 for delta < pi/2")
-        self._eta_x, self._q_x = _mirrored_nodes(delta, self._delta0, q_x, on_x, good)
-        self._eta_z, self._q_z = _mirrored_nodes(delta, self._delta0, q_z, on_z, good)
+        # Both node sets are {0} + delta + {pi/2} and their reflections (_mirrored_nodes
+        # adds the ends either lacks), so Q_x and Q_z share them and are interpolated
+        # together, on a trailing axis of length 2.
+        self._eta_f, q_x = _mirrored_nodes(delta, self._delta0, q_x, on_x, good)
+        _, q_z = _mirrored_nodes(delta, self._delta0, q_z, on_z, good)
+        self._q_f = np.stack([q_x, q_z], axis=-1)
         self._eta_r = self._eta(delta)
         self._q_r = _fill_rows(self._eta_r, q_r, good)
-        self._d_x, self._d_z, self._d_r = (
-            _pchip_slopes(e, q) for e, q in
-            ((self._eta_x, self._q_x), (self._eta_z, self._q_z), (self._eta_r, self._q_r))
-        )
+        self._c_f, self._c_r = (_pchip_coefficients(e, q, _pchip_slopes(e, q)) for e, q in
+                                ((self._eta_f, self._q_f), (self._eta_r, self._q_r)))
 
     @classmethod
     def from_netcdf(cls, path, *, mask_unconverged: bool = False) -> ForceTable:
@@ -349,12 +351,7 @@ class ForceTable:
     ) -> tuple[np.ndarray, np.ndarray]:
         """Drag (Fx, Fz) at 0 <= delta <= pi/2, Bi >= 0 (finite), n in the table's range."""
         delta, n, Bi = self._check_query(delta, n, Bi)
-        Fx, Fz = np.empty(delta.shape), np.empty(delta.shape)
-        for nv in np.unique(n):
-            sel = n == nv
-            Fx[sel], Fz[sel] = self._blend_n(nv, lambda i, d=delta[sel], b=Bi[sel]:
-                                             self._forces(i, d, b))
-        return Fx, Fz
+        return tuple(self._over_n(delta, n, Bi, self._forces))
 
     def r_yield(
         self, delta: np.typing.ArrayLike, n: np.typing.ArrayLike, Bi: np.typing.ArrayLike
@@ -368,11 +365,7 @@ class ForceTable:
         lo, hi = self.bi_range
         if np.any((Bi < lo) | (Bi > hi)):
             raise ParameterError(f"Bi must lie in the table's range [{lo:g}, {hi:g}] for r_yield")
-        out = np.empty(delta.shape + THETA_Y.shape)
-        for nv in np.unique(n):
-            sel = n == nv
-            (out[sel],) = self._blend_n(nv, lambda i, d=delta[sel], b=Bi[sel]:
-                                        (self._r_yield(i, d, b),))
+        (out,) = self._over_n(delta, n, Bi, lambda i, d, b: (self._r_yield(i, d, b),))
         return out
 
     # ----------------------------------------------------------------- internals
@@ -382,14 +375,35 @@ class ForceTable:
 
     def _check_query(self, delta, n, Bi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         delta, n, Bi = np.broadcast_arrays(*(np.asarray(x, float) for x in (delta, n, Bi)))
-        if np.any(~(delta >= -1e-12) | ~(delta <= np.pi / 2 + 1e-12)):
+        if not np.all((delta >= -1e-12) & (delta <= np.pi / 2 + 1e-12)):
             raise ParameterError("delta must lie in [0, pi/2] (forcelaw.extend gives other angles)")
-        if np.any(~(Bi >= 0) | ~np.isfinite(Bi)):
+        if not np.all((Bi >= 0) & (Bi < np.inf)):
             raise ParameterError("Bi must be finite and >= 0")
         lo, hi = self.n_values[0], self.n_values[-1]
-        if np.any(~(n >= lo * (1 - 1e-12)) | ~(n <= hi * (1 + 1e-12))):
+        if n.size and not (n.min() >= lo * (1 - 1e-12) and n.max() <= hi * (1 + 1e-12)):
             raise ParameterError(f"n must lie in the table's range [{lo:g}, {hi:g}]")
-        return np.clip(delta, 0.0, np.pi / 2), n, Bi
+        return np.minimum(np.maximum(delta, 0.0), np.pi / 2), n, Bi
+
+    def _over_n(self, delta: np.ndarray, n: np.ndarray, Bi: np.ndarray, evaluate
+                ) -> list[np.ndarray]:
+        """``evaluate(i, delta, Bi)`` (1-D arguments) blended in n, for every distinct n.
+
+        Returns arrays of shape ``delta.shape + trailing``; a query with a single n
+        (a swimmer's) takes one pass.
+        """
+        shape, d, b, nf = delta.shape, delta.ravel(), Bi.ravel(), n.ravel()
+        if nf.size == 0 or nf.min() == nf.max():
+            groups = [(float(nf[0]) if nf.size else float(self.n_values[0]), slice(None))]
+        else:
+            groups = [(float(nv), nf == nv) for nv in np.unique(nf)]
+        outs: list[np.ndarray] = []
+        for nv, sel in groups:
+            vals = self._blend_n(nv, lambda i, sel=sel: evaluate(i, d[sel], b[sel]))
+            if not outs:
+                outs = [np.empty(d.shape + v.shape[1:]) for v in vals]
+            for out, v in zip(outs, vals, strict=True):
+                out[sel] = v
+        return [out.reshape(shape + out.shape[1:]) for out in outs]
 
     def _blend_n(self, n: float, at) -> tuple[np.ndarray, ...]:
         """``at(i)`` for tabulated n_i, linear in n between neighbouring tabulated values."""
@@ -404,10 +418,9 @@ class ForceTable:
         n = float(self.n_values[i])
         lo, hi = self.bi_range
         with np.errstate(divide="ignore"):
-            b = np.clip(np.log(Bi), self._log_Bi[0], self._log_Bi[-1])
-        q_x, q_z = self._interp(i, delta, b, (self._eta_x, self._q_x, self._d_x),
-                                (self._eta_z, self._q_z, self._d_z))
-        Fx, Fz = -np.sin(delta) * np.exp(q_x), -np.cos(delta) * np.exp(q_z)
+            b = np.minimum(np.maximum(np.log(Bi), self._log_Bi[0]), self._log_Bi[-1])
+        (q_f,) = self._interp(i, delta, b, (self._eta_f, self._c_f))
+        Fx, Fz = -np.sin(delta) * np.exp(q_f[:, 0]), -np.cos(delta) * np.exp(q_f[:, 1])
         low, high = Bi < lo, Bi > hi
         if np.any(low):
             scale = self._low_bi_scale(n, Bi[low])
@@ -437,28 +450,29 @@ class ForceTable:
         return (Bi / lo) ** (1.0 - 1.0 / n)
 
     def _r_yield(self, i: int, delta: np.ndarray, Bi: np.ndarray) -> np.ndarray:
-        (q,) = self._interp(i, delta, np.log(Bi), (self._eta_r, self._q_r, self._d_r))
+        (q,) = self._interp(i, delta, np.log(Bi), (self._eta_r, self._c_r))
         return np.exp(q)
 
     def _interp(self, i: int, delta, b, *tables) -> list[np.ndarray]:
         """Tensor-product PCHIP for tabulated n_i: along eta in each Bi row, then along log Bi.
 
-        Each table is ``(nodes, q, d)``: eta-nodes, values and eta-slopes of shape
-        (eta, Bi, ...). Row j is read at delta_j = delta (Bi/Bi_j)^(p W(delta)),
+        Each table is ``(nodes, c)``: eta-nodes and the PCHIP coefficients of
+        :func:`_pchip_coefficients`, shape (eta - 1, n, Bi, ..., 4). Row j is read at
+        delta_j = delta (Bi/Bi_j)^(p W(delta)),
         p = 2/(n+1), W = cos^2(delta) / (1 + (delta/DELTA_SHEAR)^2): near delta = 0 the
         curves followed across Bi are those of constant s = alpha_n Bi^(2/(n+1)) delta,
         along which the window (2.9) does not move; for delta >> DELTA_SHEAR they are
         delta = const. Returns one array of shape ``delta.shape + q.shape[2:]`` per table.
         """
         x = self._log_Bi
-        k = np.clip(np.searchsorted(x, b, side="right") - 1, 0, max(x.size - 2, 0))
-        rows = np.clip(k[:, None] + np.arange(-1, 3), 0, x.size - 1)  # the Bi stencil
+        k = np.maximum(np.minimum(np.searchsorted(x, b, side="right") - 1, x.size - 2), 0)
+        rows = _stencil(k, x.size)
         p = 2.0 / (self.n_values[i] + 1.0)
         W = np.cos(delta) ** 2 / (1.0 + (delta / DELTA_SHEAR) ** 2)
         delta_j = delta[:, None] * np.exp(p * W[:, None] * (b[:, None] - x[rows]))
-        eta = self._eta(np.clip(delta_j, 0.0, np.pi / 2))
-        return [_local_pchip(x, k, _pchip_eval(nodes, q[:, i], d[:, i], eta, rows), b)
-                for nodes, q, d in tables]
+        eta = self._eta(np.minimum(delta_j, np.pi / 2))
+        return [_local_pchip(x, k, _pchip_eval(nodes, c[:, i], eta, rows), b, rows)
+                for nodes, c in tables]
 
     def _report_unconverged(self, good: np.ndarray, mask: bool) -> None:
         bad = np.argwhere(~good)
@@ -502,7 +516,8 @@ def _fill_rows(eta: np.ndarray, q: np.ndarray, good: np.ndarray) -> np.ndarray:
                 f"force table: fewer than two usable delta values at (n, Bi) index ({i}, {j})"
             )
         e, known = eta[ok], q[ok, i, j][:, None]
-        fill = _pchip_eval(e, known, _pchip_slopes(e, known), eta[~ok][:, None])
+        fill = _pchip_eval(e, _pchip_coefficients(e, known, _pchip_slopes(e, known)),
+                           eta[~ok][:, None])
         q[~ok, i, j] = fill[:, 0]
     return q
 
@@ -562,8 +577,9 @@ def _pchip_slopes(x: np.ndarray, y: np.ndarray) -> np.ndarray:
 def _inner_slope(h0, h1, m0, m1) -> np.ndarray:
     """Weighted harmonic mean of the secants m0, m1 (0 at an extremum)."""
     w1, w2 = 2 * h1 + h0, h1 + 2 * h0
+    same = m0 * m1 > 0
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(np.sign(m0) * np.sign(m1) > 0, (w1 + w2) / (w1 / m0 + w2 / m1), 0.0)
+        return np.where(same, (w1 + w2) / (w1 / m0 + w2 / m1), 0.0)
 
 
 def _edge_slope(h0, h1, m0, m1) -> np.ndarray:
@@ -580,46 +596,69 @@ def _hermite(x0, h, y0, y1, d0, d1, xq) -> np.ndarray:
             + t**2 * (3 - 2 * t) * y1 + t**2 * (t - 1) * h * d1)
 
 
+def _pchip_coefficients(x: np.ndarray, y: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """Per-interval cubic coefficients of the Hermite interpolant with node values y, slopes d.
+
+    On [x_k, x_k+1] the cubic is c0 + s (c1 + s (c2 + s c3)), s = x - x_k; returns
+    c of shape (N - 1, ..., 4) (for a single node, its value as a constant).
+    """
+    if x.size == 1:
+        return np.stack([y] + [np.zeros_like(y)] * 3, axis=-1)
+    h = np.diff(x).reshape((-1,) + (1,) * (y.ndim - 1))
+    m = np.diff(y, axis=0) / h
+    d0, d1 = d[:-1], d[1:]
+    return np.stack([y[:-1], d0, (3 * m - 2 * d0 - d1) / h, (d0 + d1 - 2 * m) / h**2], axis=-1)
+
+
 def _pchip_eval(
-    x: np.ndarray, y: np.ndarray, d: np.ndarray, xq: np.ndarray, cols: np.ndarray | None = None
+    x: np.ndarray, c: np.ndarray, xq: np.ndarray, cols: np.ndarray | None = None
 ) -> np.ndarray:
-    """Columns ``cols`` of ``y`` (shape (N, R, ...), slopes ``d``) by PCHIP at ``xq``.
+    """Columns ``cols`` of a piecewise cubic (coefficients ``c``, shape (N-1, R, ..., 4)) at ``xq``.
 
     ``xq`` (clipped to [x[0], x[-1]]) and ``cols`` (default: every column) have shape
     (M, C); returns (M, C, ...).
     """
-    xq = np.clip(xq, x[0], x[-1])
-    cols = np.arange(y.shape[1])[None, :] if cols is None else cols
-    ext = (...,) + (None,) * (y.ndim - 2)
+    cols = np.arange(c.shape[1])[None, :] if cols is None else cols
+    ext = (...,) + (None,) * (c.ndim - 3)
     if x.size == 1:
-        return y[0][cols] + 0.0 * xq[ext]
-    k = np.clip(np.searchsorted(x, xq, side="right") - 1, 0, x.size - 2)
-    x0, h = x[k][ext], (x[k + 1] - x[k])[ext]
-    return _hermite(x0, h, y[k, cols], y[k + 1, cols], d[k, cols], d[k + 1, cols], xq[ext])
+        return c[0][cols][..., 0] + 0.0 * xq[ext]
+    xq = np.minimum(np.maximum(xq, x[0]), x[-1])
+    k = np.minimum(np.searchsorted(x, xq, side="right") - 1, x.size - 2)
+    s = (xq - x[k])[ext]
+    ck = c[k, cols]
+    return ck[..., 0] + s * (ck[..., 1] + s * (ck[..., 2] + s * ck[..., 3]))
 
 
-def _local_pchip(x: np.ndarray, k: np.ndarray, ys: np.ndarray, xq: np.ndarray) -> np.ndarray:
+def _stencil(k: np.ndarray, size: int) -> np.ndarray:
+    """The rows k-1 ... k+2 (clipped to the table) around interval k, shape (M, 4)."""
+    return np.minimum(np.maximum(k[:, None] + np.arange(-1, 3), 0), size - 1)
+
+
+def _local_pchip(x: np.ndarray, k: np.ndarray, ys: np.ndarray, xq: np.ndarray,
+                 idx: np.ndarray | None = None) -> np.ndarray:
     """PCHIP at ``xq`` in interval k of the nodes x, from the values on the stencil rows.
 
-    ``ys`` (shape (M, 4, ...)) holds the values at rows clip(k-1 ... k+2); the slopes at
+    ``ys`` (shape (M, 4, ...)) holds the values at rows ``idx`` (default
+    :func:`_stencil`) clip(k-1 ... k+2); the slopes at
     rows k and k+1 are those of :func:`_pchip_slopes` on the full column, so the result
     equals full-column PCHIP. Returns (M, ...).
     """
     if x.size == 1:
         return ys[:, 0]
-    xq = np.clip(xq, x[0], x[-1])
-    idx = np.clip(k[:, None] + np.arange(-1, 3), 0, x.size - 1)
+    xq = np.minimum(np.maximum(xq, x[0]), x[-1])
+    idx = _stencil(k, x.size) if idx is None else idx
     ext = (...,) + (None,) * (ys.ndim - 2)
-    xs = x[idx]
-    h = [(xs[:, c + 1] - xs[:, c])[ext] for c in range(3)]
+    h = np.diff(x[idx], axis=1)[(slice(None), slice(None), *ext[1:])]  # (M, 3, 1...)
     with np.errstate(divide="ignore", invalid="ignore"):
-        m = [(ys[:, c + 1] - ys[:, c]) / h[c] for c in range(3)]
-        if x.size == 2:
-            d0 = d1 = m[1]
-        else:
-            first, last = (k == 0)[ext], (k + 1 == x.size - 1)[ext]
-            d0 = np.where(first, _edge_slope(h[1], h[2], m[1], m[2]),
-                          _inner_slope(h[0], h[1], m[0], m[1]))
-            d1 = np.where(last, _edge_slope(h[1], h[0], m[1], m[0]),
-                          _inner_slope(h[1], h[2], m[1], m[2]))
-    return _hermite(xs[:, 1][ext], h[1], ys[:, 1], ys[:, 2], d0, d1, xq[ext])
+        m = np.diff(ys, axis=1) / h
+    if x.size == 2:
+        d0 = d1 = m[:, 1]
+    else:
+        d = _inner_slope(h[:, :2], h[:, 1:], m[:, :2], m[:, 1:])  # at rows k and k + 1
+        d0, d1 = d[:, 0], d[:, 1]
+        first, last = k == 0, k + 1 == x.size - 1
+        if first.any():
+            d0[first] = _edge_slope(h[first, 1], h[first, 2], m[first, 1], m[first, 2])
+        if last.any():
+            d1[last] = _edge_slope(h[last, 1], h[last, 0], m[last, 1], m[last, 0])
+    return _hermite(x[idx[:, 1]][ext], h[:, 1], ys[:, 1], ys[:, 2], d0, d1, xq[ext])
