@@ -1,6 +1,10 @@
 # Picked up automatically by `snakemake` run from the repository root.
 cores: 2
 scheduler: greedy          # ilp takes minutes on thousands of solve jobs
+# With ~4,000 ready solve jobs the greedy scheduler scores every one of them each time a
+# job ends, which kept Snakemake's own process at 80 % of a core (py-spy: 37 % of its time
+# in greedy.select_jobs). The solves are interchangeable, so score a random 100.
+scheduler-subsample: 100
 printshellcmds: true
 keep-going: false
 show-failed-logs: true

@@ -13,6 +13,7 @@
 executor: slurm
 jobs: 100                  # SLURM jobs queued or running at once
 scheduler: greedy          # the ilp scheduler takes minutes on thousands of solve jobs
+scheduler-subsample: 100   # score 100 random ready jobs, not all ~4,000 (profiles/default)
 printshellcmds: true
 show-failed-logs: true
 keep-going: true           # a failed point does not stop the other solves; gather names it

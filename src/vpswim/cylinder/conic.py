@@ -10,8 +10,8 @@ discrete optimum (``energy_gap`` measures how well the solver reached it).
 
 The outer radius R is chosen from the solution: a 16 x 16 probe solve (R grown
 four-fold while the yielded zone reaches it) locates the outer yield radius r_y,
-and the production grid ends at 1 + MARGIN (max r_y - 1) (doubled and re-solved
-if its yielded zone still reaches R). The probe is the same for every preset, so
+and the production grid ends at 1 + MARGIN (max r_y - 1) (R - 1 grown GROW-fold and
+re-solved while its yielded zone still reaches R). The probe is the same for every preset, so
 grids of one case at different resolutions are refinements of one mapping, and the
 ``default`` and ``paper`` presets Richardson-extrapolate F and D from three of them.
 The radial grid is uniform in log r with tanh clustering at the wall so that
@@ -91,6 +91,10 @@ SMALL_DELTA = 0.1
 #: a larger gap triggers a re-solve with a tolerance ten times tighter, down to MIN_TOL.
 GAP_TOL = 5e-4
 MIN_TOL = 1e-10
+#: While the yielded zone reaches R, R - 1 is multiplied by GROW, at most MAX_GROW times
+#: (a probe can miss a weakly yielded outer zone: n = 1/2, Bi = 1024, delta = 1e-4 needs
+#: R - 1 grown 81-fold from the probe's estimate).
+GROW = 4.0
 MAX_GROW = 6
 
 
@@ -164,6 +168,21 @@ def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict, tol:
     return _Level(disc, res, _outer_yield(disc, res, n, Bi), D)
 
 
+def _inside(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict, tol: float,
+            levels: list[_Level]) -> _Level:
+    """Solve on radius R, growing R - 1 GROW-fold while the yielded zone reaches R.
+
+    At most MAX_GROW solves, each appended to ``levels``; returns the last.
+    """
+    for attempt in range(MAX_GROW):
+        if attempt:
+            R = 1.0 + GROW * (R - 1.0)
+        levels.append(_run(n, Bi, U, R, spec, tol))
+        if np.isfinite(levels[-1].r_y).all():
+            break
+    return levels[-1]
+
+
 def _spec(resolution: str | int) -> dict:
     """A preset, or a plain (unextrapolated) k x k grid for an integer k >= 4."""
     if isinstance(resolution, str):
@@ -220,18 +239,9 @@ def solve(
         R = _outer_radius(warm_start.r_yield)
     else:
         R = max(R_PROBE_MIN, 1.0 + 2.0 * (axial.plug_radius(n, Bi) - 1.0))
-        for _ in range(MAX_GROW):
-            levels.append(_run(n, Bi, U, R, PROBE, tol))
-            if np.isfinite(levels[-1].r_y).all():
-                break
-            R = 1.0 + 4.0 * (R - 1.0)
-        R = _outer_radius(levels[-1].r_y)
-    for _ in range(MAX_GROW):
-        levels.append(_run(n, Bi, U, R, spec, tol))
-        if np.isfinite(levels[-1].r_y).all():
-            break
-        R = 1.0 + 2.0 * (R - 1.0)
-    fine = levels[-1]
+        R = _outer_radius(_inside(n, Bi, U, R, PROBE, tol, levels).r_y)
+    fine = _inside(n, Bi, U, R, spec, tol, levels)
+    R = float(fine.disc.r[-1])
     coarse = []
     if spec.get("richardson"):
         for k in (2, 4):

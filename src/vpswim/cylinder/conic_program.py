@@ -135,12 +135,15 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     b = np.concatenate(b_parts)
 
     iterations, seconds = 0, 0.0
-    for refine in (False, True):
+    # Clarabel now and then stalls (InsufficientProgress) on one grid: retry with
+    # iterative refinement, then with a ten times looser tolerance (the energy gap of
+    # the assembled solution still certifies it).
+    for refine, t in ((False, tol), (True, tol), (True, 10.0 * tol)):
         settings = clarabel.DefaultSettings()
         settings.verbose = False
-        settings.tol_gap_rel = tol
-        settings.tol_gap_abs = tol * 1e-2
-        settings.tol_feas = tol
+        settings.tol_gap_rel = t
+        settings.tol_gap_abs = t * 1e-2
+        settings.tol_feas = t
         settings.max_threads = 1
         settings.iterative_refinement_enable = refine
         sol = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings).solve()
