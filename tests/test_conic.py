@@ -142,3 +142,17 @@ def test_warm_start_skips_probe() -> None:
     assert warm.grid["solves"] < cold.grid["solves"]
     assert warm.Fx == pytest.approx(cold.Fx, rel=3e-3)
     assert warm.Fz == pytest.approx(cold.Fz, rel=3e-3)
+
+
+def test_outer_radius_grows_past_a_weak_yielded_zone() -> None:
+    """n = 1/2, Bi = 1024 in the window (delta = 1e-4): the probe sees only the thin axial
+    annulus (r_y ~ 1.02), but the transverse flow yields out to r ~ 2; R must grow until
+    the yielded zone lies inside it (a table point the workflow could not certify)."""
+    sol = _solve(0.5, 1024.0, 1e-4)
+    assert sol.converged, sol.reason
+    R = sol.grid["R"]
+    assert np.isfinite(sol.r_yield).all() and sol.r_yield.max() < R
+    assert sol.r_yield.max() > 1.5  # beyond the axial plug radius (A7)
+    assert axial.plug_radius(0.5, 1024.0) < 1.05
+    assert sol.D == pytest.approx(-(sol.Fx * math.sin(1e-4) + sol.Fz * math.cos(1e-4)),
+                                  rel=1e-5)
