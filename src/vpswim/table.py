@@ -374,7 +374,11 @@ class ForceTable:
         return np.arcsinh(delta / self._delta0)
 
     def _check_query(self, delta, n, Bi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        delta, n, Bi = np.broadcast_arrays(*(np.asarray(x, float) for x in (delta, n, Bi)))
+        delta, n, Bi = (np.asarray(x, float) for x in (delta, n, Bi))
+        if n.ndim == 0 and delta.shape == Bi.shape:  # one n, as from a swimmer: no copies
+            n = np.broadcast_to(n, delta.shape)
+        else:
+            delta, n, Bi = np.broadcast_arrays(delta, n, Bi)
         if not np.all((delta >= -1e-12) & (delta <= np.pi / 2 + 1e-12)):
             raise ParameterError("delta must lie in [0, pi/2] (forcelaw.extend gives other angles)")
         if not np.all((Bi >= 0) & (Bi < np.inf)):
