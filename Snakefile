@@ -1,6 +1,6 @@
 """Rebuild figures 2-9 of Hewitt & Balmforth (2022) from config.yaml: ``snakemake -j2``.
 
-config -> solve (one job per (n, Bi, delta) point) -> gather (results/table.nc)
+config -> solve (one job per (n, Bi) row of deltas) -> gather (results/table.nc)
        -> sweep (results/sweeps/<name>.nc), fields (results/fields/<name>.nc)
        -> figure (results/figures/fig<N>.pdf, .png)
 
@@ -29,7 +29,7 @@ SCHEMA = "workflow/schemas/config.schema.yaml"
 wc.check_config(config, Path(workflow.basedir, SCHEMA))
 validate(config, SCHEMA)
 
-POINTS = wc.points(config)
+ROWS = wc.rows(config)
 FIELDS = wc.field_cases(config)
 FIGURE_DATA = {k: wc.figure_data(config, FIGURES[k].INPUTS) for k in config["figures"]}
 

@@ -3,8 +3,8 @@
 ``tests/slurm/cluster.sh up`` installs munge and SLURM from Debian if missing and starts
 munged, slurmctld and slurmd on loopback; the workflow then runs with
 ``--workflow-profile profiles/slurm`` to all figures. The jobs must have gone through
-SLURM (their job ids in Snakemake's log, completed in ``scontrol``, every solve inside a
-batched SLURM job, the local rules not submitted), and the force table must equal to
+SLURM (their job ids in Snakemake's log, completed in ``scontrol``, one SLURM job per (n, Bi)
+row of solves, the local rules not submitted), and the force table must equal to
 rounding the one of a local run of the same config, which runs alongside to save time.
 ``cluster.sh down`` stops every daemon afterwards.
 """
@@ -145,13 +145,6 @@ def _job_kind(slurm_log: Path) -> str:
     return parts[parts.index("slurm_logs") + 1]
 
 
-def _points_in(slurm_log: Path) -> set[str]:
-    """The solve jobs one SLURM job ran: the `--target-jobs` of its Snakemake command."""
-    command = next(line for line in slurm_log.read_text().splitlines()
-                   if line.strip().startswith("Command:"))
-    return set(re.findall(r"\bsolve:(\S+)", command))
-
-
 def test_all_figures_built_through_slurm(slurm_run):
     workdir, log = slurm_run
     config = _coarse_config(workdir)
@@ -167,21 +160,18 @@ def test_all_figures_built_through_slurm(slurm_run):
                           check=True).stdout.strip() == "", "jobs left in the queue"
 
 
-def test_solves_batched_into_few_slurm_jobs(slurm_run):
+def test_each_row_is_one_slurm_job(slurm_run):
     workdir, log = slurm_run
     config = _coarse_config(workdir)
-    n_points = len(wc.points(config))
     logs = [Path(p.replace("%j", j)) for j, p in _submitted(log).items()]
-    groups = [p for p in logs if _job_kind(p) == "group_solve_batch_solve"]
-    per_job = [_points_in(p) for p in groups]
-    # Every point was solved inside SLURM, once, in batches of at most group-components.
-    solved = set().union(*per_job)
-    assert len(solved) == sum(map(len, per_job)) == n_points
-    size = PROFILE["group-components"]["solve_batch"]
-    assert max(map(len, per_job)) <= size
-    assert len(groups) == -(-n_points // size)
+    solves = [p for p in logs if _job_kind(p) == "rule_solve"]
+    # One SLURM job per (n, Bi) row, and every point solved inside them: its record cached.
+    assert len(solves) == len(wc.rows(config))
+    for n, Bi, delta in wc.points(config):
+        path = wc.point_path(n, Bi, delta, config["method"], config["resolution"])
+        assert (workdir / path).is_file(), path
     # The cheap rules ran on the submit host: no SLURM job of theirs.
-    submitted_rules = {_job_kind(p).removeprefix("rule_") for p in logs if p not in groups}
+    submitted_rules = {_job_kind(p).removeprefix("rule_") for p in logs if p not in solves}
     assert not submitted_rules & LOCAL_RULES, submitted_rules
 
 

@@ -2,8 +2,9 @@
 
 The smoke run builds all eight figures; the tests after it reuse its directory: a second
 run has nothing to do, one added delta re-runs only the new solves and what depends on
-them, and a run killed by SIGKILL in the middle of a solve resumes with plain
-``snakemake``. A bad config value and ``snakemake --lint`` are checked on their own.
+them, and a run killed by SIGKILL in the middle of a row of solves resumes with plain
+``snakemake``, keeping the points it had finished. A bad config value and
+``snakemake --lint`` are checked on their own.
 """
 
 from __future__ import annotations
@@ -65,6 +66,11 @@ def _job_counts(output: str) -> dict[str, int]:
     return counts
 
 
+def _point(n: float, Bi: float, delta: float) -> str:
+    """The cached record of one point of the coarse config."""
+    return wc.point_path(n, Bi, delta, COARSE["method"], COARSE["resolution"])
+
+
 def _write_config(workdir: Path, name: str, config: dict) -> str:
     path = workdir / "config" / name
     path.write_text(yaml.safe_dump(config))
@@ -108,10 +114,12 @@ def test_smoke_run_builds_every_figure(smoke):
         fields = read_netcdf(smoke / "results" / "fields" / f"{name}.nc")
         got = tuple(float(fields.attrs[k]) for k in ("n", "Bi", "delta"))
         assert np.allclose(got, (n, Bi, delta), rtol=1e-12, atol=0)
-    for n, Bi, delta in wc.points(COARSE):  # one log and one benchmark per solve
-        stem = wc.point_path(n, Bi, delta).removeprefix("results/points/").removesuffix(".nc")
+    for n, Bi in wc.rows(COARSE):  # one log and one benchmark per solve job
+        stem = wc.row_path(n, Bi).removeprefix("results/rows/").removesuffix(".nc")
         assert (smoke / "logs" / "solve" / f"{stem}.log").is_file()
         assert (smoke / "results" / "benchmarks" / "solve" / f"{stem}.tsv").is_file()
+    for n, Bi, delta in wc.points(COARSE):  # and one cached record per point
+        assert (smoke / _point(n, Bi, delta)).is_file()
     assert not list((smoke / "results").rglob("*.tmp"))
 
 
@@ -124,33 +132,47 @@ def test_second_run_has_nothing_to_do(smoke):
 
 def test_adding_a_delta_reruns_only_new_points_and_dependents(smoke):
     from vpswim.figures import FIGURES
+    from vpswim.io import read_netcdf
 
     config = copy.deepcopy(COARSE)
     config["grid"]["delta"]["extra"] = [0.5]
     path = _write_config(smoke, "coarse_plus_delta.yaml", config)
     run = _snakemake(smoke, "-n", "--configfile", path)
     assert run.returncode == 0, run.stderr[-2000:]
-    grid = config["grid"]
     dependent = [k for k in config["figures"]
                  if any(key == "table" or key.startswith("sweep_")
                         for key in wc.figure_data(config, FIGURES[k].INPUTS))]
-    expected = {"solve": len(grid["n"]) * len(wc.bi_values(grid["Bi"])), "gather": 1,
+    # every row gains a delta, so every row job reruns (the table and what reads it too) ...
+    expected = {"solve": len(wc.rows(config)), "gather": 1,
                 "sweep": len(config["sweeps"]), "figure": len(dependent), "all": 1}
     counts = _job_counts(run.stdout + run.stderr)
     ours = {k: counts.pop(k) for k in ("solve", "gather", "sweep", "figure", "fields", "all")
             if k in counts}
     assert ours == {k: v for k, v in expected.items() if v}
     assert all(v == 1 for v in counts.values()), counts  # hooked-in reports on the table
+    # ... but each row solves only its new point: the others come from their records.
+    old = {p: (smoke / _point(*p)).stat().st_mtime_ns for p in wc.points(COARSE)}
+    run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", path)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert all((smoke / _point(*p)).stat().st_mtime_ns == t for p, t in old.items())
+    new = set(wc.points(config)) - set(old)
+    assert {p[2] for p in new} == {0.5} and len(new) == len(wc.rows(config))
+    assert all((smoke / _point(*p)).is_file() for p in new)
+    assert 0.5 in read_netcdf(smoke / "results" / "table.nc")["delta"].values
+    run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", "config/coarse.yaml")
+    assert run.returncode == 0, run.stderr[-3000:]  # back to the smoke run's table
 
 
 def test_sigkill_during_a_solve_resumes(smoke):
     from vpswim.io import read_netcdf
 
-    n, Bi, delta = max(wc.points(COARSE), key=lambda p: (p[1], -p[0], p[2] == 0.1))
-    point = smoke / wc.point_path(n, Bi, delta)
-    log = smoke / "logs" / "solve" / point.relative_to(smoke / "results" / "points")
+    n, Bi = max(wc.rows(COARSE), key=lambda row: (row[1], -row[0]))
+    row = smoke / wc.row_path(n, Bi)
+    log = smoke / "logs" / "solve" / row.relative_to(smoke / "results" / "rows")
     log = log.with_suffix(".log")
-    for path in (point, log, smoke / "results" / "table.nc"):  # as on a first run
+    deltas = wc.delta_values(COARSE["grid"]["delta"])
+    points = [smoke / _point(n, Bi, d) for d in deltas]
+    for path in (row, log, *points, smoke / "results" / "table.nc"):  # as on a first run
         path.unlink()
     env = {**os.environ, "MPLBACKEND": "Agg"}
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", "results/table.nc", "-j2",
@@ -158,18 +180,21 @@ def test_sigkill_during_a_solve_resumes(smoke):
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     deadline = time.monotonic() + 120
-    while not log.exists() and proc.poll() is None and time.monotonic() < deadline:
+    while not points[0].exists() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
-    os.killpg(proc.pid, signal.SIGKILL)  # snakemake and its running job, mid-solve
-    assert proc.wait() == -signal.SIGKILL and log.exists()  # killed while the solve ran
+    os.killpg(proc.pid, signal.SIGKILL)  # snakemake and its running job, mid-row
+    assert proc.wait() == -signal.SIGKILL and points[0].exists()
+    assert not row.exists()  # killed while the row was being solved
+    finished = {p: p.stat().st_mtime_ns for p in points if p.exists()}
+    assert len(finished) < len(points)
     for path in (smoke / "results").rglob("*.nc"):  # nothing half-written
         read_netcdf(path)
     run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", "config/coarse.yaml")
     assert run.returncode == 0, run.stderr[-3000:]
     counts = _job_counts(run.stdout + run.stderr)
-    assert set(counts) <= {"solve", "gather"} and counts.get("solve", 0) <= 1
-    assert counts["gather"] == 1
-    assert point.is_file()
+    assert counts == {"solve": 1, "gather": 1}
+    assert all(p.stat().st_mtime_ns == t for p, t in finished.items())  # not re-solved
+    assert row.is_file() and all(p.is_file() for p in points)
     assert int(read_netcdf(smoke / "results" / "table.nc")["converged"].min()) == 1
 
 

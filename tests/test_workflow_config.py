@@ -102,9 +102,14 @@ def test_points_paths_and_field_cases():
     grid = config["grid"]
     assert len(pts) == len(grid["n"]) * len(wc.bi_values(grid["Bi"])) * len(
         wc.delta_values(grid["delta"]))
-    paths = {wc.point_path(*p) for p in pts}
+    paths = {wc.point_path(*p, "conic", "coarse") for p in pts}
     assert len(paths) == len(pts)
-    assert wc.point_path(1.0, 1024.0, 0.0) == "results/points/n1/Bi1024/delta0.nc"
+    assert (wc.point_path(1.0, 1024.0, 0.0, "conic", "default")
+            == "results/points/conic-default/n1/Bi1024/delta0.nc")
+    rows = wc.rows(config)
+    assert len(rows) == len(grid["n"]) * len(wc.bi_values(grid["Bi"]))
+    assert [p[:2] for p in pts] == [r for r in rows for _ in wc.delta_values(grid["delta"])]
+    assert wc.row_path(0.5, 2.0**0.5) == "results/rows/n0.5/Bi1.4142135623730951.nc"
     cases = wc.field_cases(config)
     assert len(cases) == len(config["fields"]["two_delta_over_pi"])
     for n, Bi, delta in cases.values():
@@ -238,3 +243,49 @@ def test_solve_point_retries_once_finer(resolution, converges_at, expected_calls
     sol = wc.solve_point(1.0, 10.0, 0.1, method="conic", resolution=resolution, solver=solver)
     assert calls == expected_calls
     assert sol.converged is converged and sol.resolution == expected_calls[-1]
+
+
+def _counting_solver(calls: list):
+    from synthetic import synthetic_solution
+
+    def solve(n, Bi, delta, *, method, resolution):
+        calls.append(delta)
+        return synthetic_solution(n, Bi, delta)
+
+    return solve
+
+
+def test_solve_row_caches_each_point(tmp_path, monkeypatch):
+    """A row solves each delta once: a second row with one more delta solves only that one;
+    a record from another vpswim version, or an unreadable one, is solved again."""
+    import vpswim
+    from vpswim.io import read_netcdf, write_netcdf_atomic
+
+    monkeypatch.chdir(tmp_path)
+    calls: list[float] = []
+    kw = {"method": "conic", "resolution": "coarse", "solver": _counting_solver(calls)}
+    row = wc.solve_row(1.0, 10.0, [0.0, 0.1, 1.0], **kw)
+    assert calls == [0.0, 0.1, 1.0]
+    assert row.sizes["delta"] == 3 and row["Fx"].shape == (1, 1, 3)
+    np.testing.assert_array_equal(row["delta"], [0.0, 0.1, 1.0])
+    for d in (0.0, 0.1, 1.0):
+        assert (tmp_path / wc.point_path(1.0, 10.0, d, "conic", "coarse")).is_file()
+
+    calls.clear()
+    again = wc.solve_row(1.0, 10.0, [0.0, 0.05, 0.1, 1.0], **kw)
+    assert calls == [0.05]
+    np.testing.assert_array_equal(again["Fx"].sel(delta=[0.0, 0.1, 1.0]), row["Fx"])
+
+    stale = read_netcdf(wc.point_path(1.0, 10.0, 0.1, "conic", "coarse"))
+    stale.attrs["vpswim_version"] = "0.0.0"
+    write_netcdf_atomic(stale, wc.point_path(1.0, 10.0, 0.1, "conic", "coarse"))
+    (tmp_path / wc.point_path(1.0, 10.0, 1.0, "conic", "coarse")).write_bytes(b"not netcdf")
+    calls.clear()
+    wc.solve_row(1.0, 10.0, [0.0, 0.05, 0.1, 1.0], **kw)
+    assert calls == [0.1, 1.0]
+    assert read_netcdf(wc.point_path(1.0, 10.0, 0.1, "conic", "coarse")).attrs[
+        "vpswim_version"] == vpswim.__version__
+
+    calls.clear()  # another resolution is another cache
+    wc.solve_row(1.0, 10.0, [0.0], **{**kw, "resolution": "default"})
+    assert calls == [0.0]

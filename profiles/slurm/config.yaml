@@ -32,18 +32,11 @@ retries: 1
 slurm-status-command: squeue
 slurm-init-seconds-before-status-checks: 2
 
-# Batching: every solve job is one (n, Bi, delta) point of a few seconds (coarse: 0.2-1.6 s,
-# default: 1-8 s, paper: 8-70 s). Alone each would cost a ~5 s SLURM job, so the solves
-# form one group and every SLURM job runs `group-components` of them one after the other
-# (the plugin runs a group's jobs serially, each as one `srun` job step): about 3-4 min
-# per SLURM job at the default resolution. Each point keeps its own cached file.
-groups:
-  solve: solve_batch
-group-components:
-  solve_batch: 24
-# The group's width: with cores 1 a group job asks for 1 CPU and the sum of its members'
-# runtimes; more would leave CPUs idle, as the members run serially. (On a cluster,
-# `cores` limits only the width of group jobs; the local rules run on the login node.)
+# Batching: every solve job is one (n, Bi) row of the table, all its deltas one after the
+# other (coarse: ~6 points, 2-10 s; default: ~30 points, 1-15 min; paper: up to ~40 min),
+# so each SLURM job carries minutes of work rather than the ~5 s a single point would be.
+# Each point keeps its own cached record (results/points/), so a resubmitted row only
+# solves what it lacks. The local rules run on the submit host, one at a time:
 cores: 1
 
 # Resources, sized from the solve rule's benchmark files
@@ -57,8 +50,8 @@ default-resources:
   # slurm_partition: compute   # the partition; unset: the cluster's default partition
   # slurm_account: myproject   # the account to charge; unset: the plugin guesses one
 set-resources:
-  solve:                   # per point: default 1-8 s and 160 MB, paper 8-70 s and 380 MB
-    runtime: "2 * attempt"
+  solve:                   # per row of ~30 points: default 1-15 min, 160 MB; paper <= 40 min, 380 MB
+    runtime: "60 * attempt"
     mem_mb: 1500
     cpus_per_task: 1
   fields:                  # figure 9's full-field solves at n = 1, Bi = 1024

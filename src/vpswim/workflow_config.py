@@ -216,16 +216,26 @@ def token(x: float) -> str:
     return text[:-2] if text.endswith(".0") else text
 
 
-def point_path(n: float, Bi: float, delta: float) -> str:
-    """Per-point result file of the solve rule."""
-    return f"results/points/n{token(n)}/Bi{token(Bi)}/delta{token(delta)}.nc"
+def point_path(n: float, Bi: float, delta: float, method: str, resolution: str | int) -> str:
+    """The cached record of one solve, kept per method and resolution (:func:`solve_row`)."""
+    return (f"results/points/{method}-{resolution}/n{token(n)}/Bi{token(Bi)}/"
+            f"delta{token(delta)}.nc")
+
+
+def row_path(n: float, Bi: float) -> str:
+    """Output of the solve rule: the (n, Bi) row of the table, every delta."""
+    return f"results/rows/n{token(n)}/Bi{token(Bi)}.nc"
 
 
 def points(config: Mapping) -> list[Point]:
     """All (n, Bi, delta) points of the force table, n slowest."""
+    return [(n, Bi, d) for n, Bi in rows(config) for d in delta_values(config["grid"]["delta"])]
+
+
+def rows(config: Mapping) -> list[tuple[float, float]]:
+    """The (n, Bi) rows of the force table (one solve job each), n slowest."""
     grid = config["grid"]
-    return [(float(n), Bi, d) for n in grid["n"] for Bi in bi_values(grid["Bi"])
-            for d in delta_values(grid["delta"])]
+    return [(float(n), Bi) for n in grid["n"] for Bi in bi_values(grid["Bi"])]
 
 
 def table_config(config: Mapping) -> dict:
@@ -319,3 +329,63 @@ def solve_point(
     if not sol.converged:
         _log.error("n=%g Bi=%g delta=%g did not converge: %s", n, Bi, delta, sol.reason)
     return sol
+
+
+def solve_row(
+    n: float,
+    Bi: float,
+    deltas: Iterable[float],
+    *,
+    method: str,
+    resolution: str | int,
+    solver: Callable[..., CylinderSolution] | None = None,
+) -> Any:
+    """Solve the (n, Bi) row of the table at every delta, reusing cached point records.
+
+    Each point's record (:func:`vpswim.table.point_record`) is cached in
+    :func:`point_path` (relative to the working directory), written atomically as soon
+    as it is solved, so a job killed mid-row keeps its finished points and a row that
+    gains a delta solves only that one. A cached record is reused if this vpswim
+    version wrote it; delete ``results/points/<method>-<resolution>`` to re-solve.
+
+    Returns
+    -------
+    xarray.Dataset
+        The row in the table schema (length-1 ``n`` and ``Bi``), unconverged points
+        included: the gather names them.
+    """
+    import xarray as xr
+
+    from vpswim import __version__
+    from vpswim.io import read_netcdf, write_netcdf_atomic
+    from vpswim.table import point_record
+
+    deltas = list(deltas)
+    records, solved = [], 0
+    for i, delta in enumerate(deltas, 1):
+        path = Path(point_path(n, Bi, delta, method, resolution))
+        rec = _cached(path, read_netcdf)
+        if rec is not None and rec.attrs.get("vpswim_version") == __version__:
+            _log.info("[%d/%d] delta=%g: cached in %s", i, len(deltas), delta, path)
+        else:
+            sol = solve_point(n, Bi, delta, method=method, resolution=resolution, solver=solver)
+            rec = point_record(sol)
+            write_netcdf_atomic(rec, path)
+            solved += 1
+            _log.info("[%d/%d] delta=%g: solved in %.1f s", i, len(deltas), delta, sol.seconds)
+        records.append(rec)
+    _log.info("n=%g Bi=%g: %d of %d points solved, %d cached", n, Bi, solved, len(deltas),
+              len(deltas) - solved)
+    return xr.concat(records, dim="delta", data_vars="minimal", coords="minimal",
+                     compat="override", combine_attrs="drop_conflicts")
+
+
+def _cached(path: Path, read: Callable) -> Any:
+    """The record cached at ``path``, or None if there is none or it is unreadable."""
+    if not path.is_file():
+        return None
+    try:
+        return read(path)
+    except ParameterError as exc:
+        _log.warning("re-solving: %s", exc)
+        return None

@@ -1,15 +1,22 @@
-# The force table (§2.1): one solve job per (n, Bi, delta) point, each cached in its own
-# file, gathered into results/table.nc; and the full-field solves of figure 9.
+# The force table (§2.1): one solve job per (n, Bi) row of the table, every delta of the
+# grid; each point's record is also cached on its own (workflow_config.solve_row), so a
+# row that gains a delta solves only that point and a killed job keeps its finished
+# points. Rows, not points, are the jobs: Snakemake's own cost per job (~1 s here, plus
+# the scheduler's) would otherwise be a third of the default table's run time.
+# Then the gather into results/table.nc, and the full-field solves of figure 9.
+
+DELTAS = wc.delta_values(config["grid"]["delta"])
 
 
 rule solve:
     output:
-        "results/points/n{n}/Bi{Bi}/delta{delta}.nc",
+        "results/rows/n{n}/Bi{Bi}.nc",
     log:
-        "logs/solve/n{n}/Bi{Bi}/delta{delta}.log",
+        "logs/solve/n{n}/Bi{Bi}.log",
     benchmark:
-        "results/benchmarks/solve/n{n}/Bi{Bi}/delta{delta}.tsv"
+        "results/benchmarks/solve/n{n}/Bi{Bi}.tsv"
     params:
+        deltas=DELTAS,
         method=config["method"],
         resolution=config["resolution"],
     threads: 1
@@ -19,7 +26,7 @@ rule solve:
 
 rule gather:
     input:
-        [wc.point_path(*p) for p in POINTS],
+        [wc.row_path(*row) for row in ROWS],
     output:
         "results/table.nc",
     log:

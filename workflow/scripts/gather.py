@@ -1,4 +1,4 @@
-"""Rule gather: every point record -> results/table.nc (fails naming any unconverged point)."""
+"""Rule gather: every row record -> results/table.nc (fails naming any unconverged point)."""
 
 import logging
 from typing import TYPE_CHECKING
@@ -12,8 +12,8 @@ if TYPE_CHECKING:
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 cfg = snakemake.params.table_config
-records = [read_netcdf(path) for path in snakemake.input]
-logging.info("assembling %d point records", len(records))
+records = [read_netcdf(path) for path in snakemake.input]  # one per (n, Bi) row
+logging.info("assembling %d row records", len(records))
 try:
     table = assemble_table(records, config=cfg, method=cfg["method"],
                            resolution=str(cfg["resolution"]))

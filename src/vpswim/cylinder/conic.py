@@ -87,7 +87,8 @@ GDOT_TOL = 1e-4
 DEFAULT_TOL = 1e-8
 DEFAULT_TOL_POWER = 1e-9
 SMALL_DELTA = 0.1
-#: Largest energy gap |D + F.U| / D of a certified solution (the force goal is 3e-3);
+#: Largest energy gap |D + F.U| / D on the finest grid of a certified solution (the
+#: force goal is 3e-3);
 #: a larger gap triggers a re-solve with a tolerance ten times tighter, down to MIN_TOL.
 GAP_TOL = 5e-4
 MIN_TOL = 1e-10
@@ -225,8 +226,9 @@ def solve(
         ``grid`` records R, the grid, and for extrapolating presets each level's
         (cells, Fx, Fz, D), the observed orders and the error estimates (the size of
         the Richardson correction). ``converged`` means every Clarabel solve ended
-        Solved/AlmostSolved, the yielded zone stays inside R and the energy gap is
-        at most GAP_TOL; it does not certify the discretisation error.
+        Solved/AlmostSolved, the yielded zone stays inside R and the energy gap
+        (of the finest grid) is at most GAP_TOL; it does not certify the
+        discretisation error (``Fx_error``, ``Fz_error`` estimate that).
     """
     t0 = time.perf_counter()
     if tol is None:
@@ -294,7 +296,13 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
                       "Fz_error_estimate": float(abs(Fz_r - F[1]))}
         F = np.array([Fx_r, Fz_r])
     Fx, Fz = float(F[0]), float(F[1])
-    energy_gap = abs(D + Fx * U[0] + Fz * U[1]) / D
+    # The certificate is the energy identity on the finest grid solved: how well the
+    # solver reached that discrete optimum. Extrapolated F and D (different orders) need
+    # not satisfy it, and no tighter tolerance would change that; their mismatch is
+    # recorded in grid["energy_gap_extrapolated"].
+    energy_gap = abs(fine.D + float(np.dot(res.F, U))) / fine.D
+    if coarse:
+        grid_extra["energy_gap_extrapolated"] = abs(D + Fx * U[0] + Fz * U[1]) / D
     gd_q = np.where(_yielded(res, Bi), res.gammadot, 0.0)
     fields = disc.nodal_fields(res.y, U)
     gammadot = _nodal(disc, gd_q)
