@@ -257,7 +257,8 @@ def _counting_solver(calls: list):
 
 def test_solve_row_caches_each_point(tmp_path, monkeypatch):
     """A row solves each delta once: a second row with one more delta solves only that one;
-    a record from another vpswim version, or an unreadable one, is solved again."""
+    a record from another vpswim version, an unreadable or an unconverged one is solved
+    again."""
     import vpswim
     from vpswim.io import read_netcdf, write_netcdf_atomic
 
@@ -285,6 +286,13 @@ def test_solve_row_caches_each_point(tmp_path, monkeypatch):
     assert calls == [0.1, 1.0]
     assert read_netcdf(wc.point_path(1.0, 10.0, 0.1, "conic", "coarse")).attrs[
         "vpswim_version"] == vpswim.__version__
+
+    failed = read_netcdf(wc.point_path(1.0, 10.0, 0.0, "conic", "coarse"))
+    failed["converged"][:] = 0
+    write_netcdf_atomic(failed, wc.point_path(1.0, 10.0, 0.0, "conic", "coarse"))
+    calls.clear()  # an unconverged record is tried again
+    wc.solve_row(1.0, 10.0, [0.0, 0.05], **kw)
+    assert calls == [0.0]
 
     calls.clear()  # another resolution is another cache
     wc.solve_row(1.0, 10.0, [0.0], **{**kw, "resolution": "default"})

@@ -346,7 +346,8 @@ def solve_row(
     :func:`point_path` (relative to the working directory), written atomically as soon
     as it is solved, so a job killed mid-row keeps its finished points and a row that
     gains a delta solves only that one. A cached record is reused if this vpswim
-    version wrote it; delete ``results/points/<method>-<resolution>`` to re-solve.
+    version wrote it and it converged (an unconverged one is tried again); delete
+    ``results/points/<method>-<resolution>`` to re-solve everything.
 
     Returns
     -------
@@ -365,7 +366,8 @@ def solve_row(
     for i, delta in enumerate(deltas, 1):
         path = Path(point_path(n, Bi, delta, method, resolution))
         rec = _cached(path, read_netcdf)
-        if rec is not None and rec.attrs.get("vpswim_version") == __version__:
+        if (rec is not None and rec.attrs.get("vpswim_version") == __version__
+                and int(rec["converged"].min()) == 1):
             _log.info("[%d/%d] delta=%g: cached in %s", i, len(deltas), delta, path)
         else:
             sol = solve_point(n, Bi, delta, method=method, resolution=resolution, solver=solver)
