@@ -336,6 +336,7 @@ class ForceTable:
         self._q_r = _fill_rows(self._eta_r, q_r, good)
         self._c_f, self._c_r = (_pchip_coefficients(e, q, _pchip_slopes(e, q)) for e, q in
                                 ((self._eta_f, self._q_f), (self._eta_r, self._q_r)))
+        self._h_Bi = _stencil_steps(self._log_Bi)
 
     @classmethod
     def from_netcdf(cls, path, *, mask_unconverged: bool = False) -> ForceTable:
@@ -375,9 +376,7 @@ class ForceTable:
 
     def _check_query(self, delta, n, Bi) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         delta, n, Bi = (np.asarray(x, float) for x in (delta, n, Bi))
-        if n.ndim == 0 and delta.shape == Bi.shape:  # one n, as from a swimmer: no copies
-            n = np.broadcast_to(n, delta.shape)
-        else:
+        if not (n.ndim == 0 and delta.shape == Bi.shape):  # else one n, as from a swimmer
             delta, n, Bi = np.broadcast_arrays(delta, n, Bi)
         if not np.all((delta >= -1e-12) & (delta <= np.pi / 2 + 1e-12)):
             raise ParameterError("delta must lie in [0, pi/2] (forcelaw.extend gives other angles)")
@@ -392,11 +391,12 @@ class ForceTable:
                 ) -> list[np.ndarray]:
         """``evaluate(i, delta, Bi)`` (1-D arguments) blended in n, for every distinct n.
 
-        Returns arrays of shape ``delta.shape + trailing``; a query with a single n
-        (a swimmer's) takes one pass.
+        ``n`` is a scalar or has the shape of ``delta`` and ``Bi``. Returns arrays of
+        shape ``delta.shape + trailing``; a query with a single n (a swimmer's) takes
+        one pass.
         """
         shape, d, b, nf = delta.shape, delta.ravel(), Bi.ravel(), n.ravel()
-        if nf.size == 0 or nf.min() == nf.max():
+        if n.ndim == 0 or nf.size == 0 or nf.min() == nf.max():
             groups = [(float(nf[0]) if nf.size else float(self.n_values[0]), slice(None))]
         else:
             groups = [(float(nv), nf == nv) for nv in np.unique(nf)]
@@ -475,7 +475,7 @@ class ForceTable:
         W = np.cos(delta) ** 2 / (1.0 + (delta / DELTA_SHEAR) ** 2)
         delta_j = delta[:, None] * np.exp(p * W[:, None] * (b[:, None] - x[rows]))
         eta = self._eta(np.minimum(delta_j, np.pi / 2))
-        return [_local_pchip(x, k, _pchip_eval(nodes, c[:, i], eta, rows), b, rows)
+        return [_local_pchip(x, k, _pchip_eval(nodes, c[:, i], eta, rows), b, self._h_Bi[k])
                 for nodes, c in tables]
 
     def _report_unconverged(self, good: np.ndarray, mask: bool) -> None:
@@ -638,21 +638,26 @@ def _stencil(k: np.ndarray, size: int) -> np.ndarray:
     return np.minimum(np.maximum(k[:, None] + np.arange(-1, 3), 0), size - 1)
 
 
+def _stencil_steps(x: np.ndarray) -> np.ndarray:
+    """Node spacings (M, 3) across the stencil of each interval k (:func:`_stencil`)."""
+    k = np.arange(max(x.size - 1, 1))
+    return np.diff(x[_stencil(k, x.size)], axis=1)
+
+
 def _local_pchip(x: np.ndarray, k: np.ndarray, ys: np.ndarray, xq: np.ndarray,
-                 idx: np.ndarray | None = None) -> np.ndarray:
+                 h: np.ndarray | None = None) -> np.ndarray:
     """PCHIP at ``xq`` in interval k of the nodes x, from the values on the stencil rows.
 
-    ``ys`` (shape (M, 4, ...)) holds the values at rows ``idx`` (default
-    :func:`_stencil`) clip(k-1 ... k+2); the slopes at
+    ``ys`` (shape (M, 4, ...)) holds the values at rows clip(k-1 ... k+2) (:func:`_stencil`)
+    and ``h`` their spacings (default ``_stencil_steps(x)[k]``); the slopes at
     rows k and k+1 are those of :func:`_pchip_slopes` on the full column, so the result
     equals full-column PCHIP. Returns (M, ...).
     """
     if x.size == 1:
         return ys[:, 0]
     xq = np.minimum(np.maximum(xq, x[0]), x[-1])
-    idx = _stencil(k, x.size) if idx is None else idx
     ext = (...,) + (None,) * (ys.ndim - 2)
-    h = np.diff(x[idx], axis=1)[(slice(None), slice(None), *ext[1:])]  # (M, 3, 1...)
+    h = (_stencil_steps(x)[k] if h is None else h)[(slice(None), slice(None), *ext[1:])]
     with np.errstate(divide="ignore", invalid="ignore"):
         m = np.diff(ys, axis=1) / h
     if x.size == 2:
@@ -665,4 +670,4 @@ def _local_pchip(x: np.ndarray, k: np.ndarray, ys: np.ndarray, xq: np.ndarray,
             d0[first] = _edge_slope(h[first, 1], h[first, 2], m[first, 1], m[first, 2])
         if last.any():
             d1[last] = _edge_slope(h[last, 1], h[last, 0], m[last, 1], m[last, 0])
-    return _hermite(x[idx[:, 1]][ext], h[:, 1], ys[:, 1], ys[:, 2], d0, d1, xq[ext])
+    return _hermite(x[k][ext], h[:, 1], ys[:, 1], ys[:, 2], d0, d1, xq[ext])
