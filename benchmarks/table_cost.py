@@ -4,9 +4,12 @@ Draws a stratified random sample of the (n, Bi, delta) points of a workflow conf
 (default ``config.yaml``), solves each with the config's method and resolution
 (through the workflow's own ``solve_point``, retry included), and prints per-point
 seconds, the certified fraction, the solver's error estimates, and the projected
-wall time of the whole table on ``--cores`` cores.
+wall time of the whole table on ``--cores`` cores. With ``--cached`` it solves nothing
+and summarises instead the points a (partial) workflow run has cached in
+``results/points/<method>-<resolution>/`` (their recorded solve times and errors).
 
     python benchmarks/table_cost.py --sample 40 [--config config.yaml] [--seed 0]
+    python benchmarks/table_cost.py --cached [--config config.yaml]
 """
 
 from __future__ import annotations
@@ -19,7 +22,8 @@ import time
 import numpy as np
 import yaml
 
-from vpswim.workflow_config import check_config, points, solve_point
+from vpswim.io import read_netcdf
+from vpswim.workflow_config import check_config, point_path, points, solve_point
 
 
 def main() -> None:
@@ -28,10 +32,15 @@ def main() -> None:
     p.add_argument("--sample", type=int, default=40)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--cores", type=int, default=2)
+    p.add_argument("--cached", action="store_true",
+                   help="summarise the cached points of a workflow run instead of solving")
     args = p.parse_args()
     with open(args.config) as fh:
         config = check_config(yaml.safe_load(fh))
     pts = points(config)
+    if args.cached:
+        summarise_cache(config, args.config, pts, args.cores)
+        return
     rng = random.Random(args.seed)
     # stratify by n so each index is represented equally
     by_n: dict[float, list] = {}
@@ -54,14 +63,45 @@ def main() -> None:
         errs.append(err)
         print(f"{n:4g} {Bi:10.4g} {delta:10.3g} {dt:7.2f} {int(sol.converged):4d} "
               f"{sol.energy_gap:8.1e} {err:8.1e}  {sol.reason[:60]}", flush=True)
-    mean = float(np.mean(secs))
-    total_h = mean * len(pts) / args.cores / 3600
+    summary(secs, conv, errs, len(pts), args.cores)
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"peak RSS {rss:.0f} MB")
+
+
+def summarise_cache(config: dict, name: str, pts: list, cores: int) -> None:
+    """Per-n and overall statistics of the points cached by the workflow's solve rule."""
+    method, resolution = config["method"], config["resolution"]
+    by_n: dict[float, tuple[list, list, list]] = {}
+    for n, Bi, delta in pts:
+        try:
+            rec = read_netcdf(point_path(n, Bi, delta, method, resolution))
+        except ValueError:  # not solved yet
+            continue
+        F = np.hypot(float(rec["Fx"].item()), float(rec["Fz"].item()))
+        err = float(np.hypot(rec["Fx_error"].item(), rec["Fz_error"].item())) / F
+        secs, conv, errs = by_n.setdefault(n, ([], [], []))
+        secs.append(float(rec["seconds"].item()))
+        conv.append(int(rec["converged"].item()) == 1)
+        errs.append(err)
+    print(f"# {name}: {len(pts)} points, method {method}, "
+          f"resolution {resolution}; cached: {sum(len(v[0]) for v in by_n.values())}")
+    for n, (secs, conv, errs) in sorted(by_n.items()):
+        print(f"n = {n:g}: {len(secs)} points, mean {np.mean(secs):.2f} s (median "
+              f"{np.median(secs):.2f}, max {max(secs):.1f}); certified {sum(conv)}; error "
+              f"estimate median {np.nanmedian(errs):.1e}, max {np.nanmax(errs):.1e}")
+    summary(*(sum((v[k] for v in by_n.values()), []) for k in range(3)), len(pts), cores)
+
+
+def summary(secs: list, conv: list, errs: list, n_points: int, cores: int) -> None:
+    """Mean cost, certified fraction, error estimates and the projected table wall time."""
+    mean = float(np.mean(secs))
+    total_h = mean * n_points / cores / 3600
+    errs = np.asarray(errs)
     print(f"\nmean {mean:.2f} s/point (median {np.median(secs):.2f}, max {max(secs):.1f}); "
           f"certified {sum(conv)}/{len(conv)}; error estimate median "
-          f"{np.nanmedian(errs):.1e}, max {np.nanmax(errs):.1e}")
-    print(f"projected table: {len(pts)} points x {mean:.2f} s / {args.cores} cores = "
-          f"{total_h:.2f} h; peak RSS {rss:.0f} MB")
+          f"{np.nanmedian(errs):.1e}, max {np.nanmax(errs):.1e}, above 0.3 %: "
+          f"{int(np.sum(errs > 3e-3))}")
+    print(f"projected table: {n_points} points x {mean:.2f} s / {cores} cores = {total_h:.2f} h")
 
 
 if __name__ == "__main__":
