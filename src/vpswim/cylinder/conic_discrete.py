@@ -119,6 +119,44 @@ def _diff(n_out: int, lo: np.ndarray, hi: np.ndarray, scale: np.ndarray, n_in: i
     )
 
 
+def _g_rtheta(r: np.ndarray, h: np.ndarray, dth: np.ndarray, v_e: sp.csr_matrix,
+              u_e: sp.csr_matrix, off_vw: int) -> sp.csr_matrix:
+    """Rows of g_rtheta = v_r + (u_theta - v) / r at the nodes (zero rows at j = 0, M).
+
+    v_r and v at node i are the centred difference and the h-weighted mean of the
+    radial edges i -/+ 1/2 (one-sided at the wall, where v = v_wall, and at R, where
+    v = 0); u_theta the centred difference of the azimuthal edges j -/+ 1/2.
+    """
+    N, M = len(r) - 1, len(dth)
+    i, j = (g.ravel() for g in np.meshgrid(np.arange(N + 1), np.arange(1, M), indexing="ij"))
+    row = i * (M + 1) + j
+    ri = r[i]
+    # u_theta / r: edges (i, j -/+ 1/2)
+    c = 2.0 / ((dth[j] + dth[j - 1]) * ri)
+    Ku = sp.csr_matrix((np.concatenate([c, -c]), (np.concatenate([row, row]),
+                                                   np.concatenate([i * M + j, i * M + j - 1]))),
+                       shape=((N + 1) * (M + 1), u_e.shape[0]))
+    # v_r - v / r: radial edges (i - 1/2, j) below and (i + 1/2, j) above
+    hl = np.where(i > 0, h[np.maximum(i - 1, 0)], 0.0)
+    hr = np.where(i < N, h[np.minimum(i, N - 1)], 0.0)
+    s = hl + hr
+    above = np.where(i == 0, 2.0 / np.where(hr > 0, hr, 1.0),
+                     np.where(i == N, 0.0, 2.0 / s - hl / (s * ri)))
+    below = np.where(i == N, -2.0 / np.where(hl > 0, hl, 1.0),
+                     np.where(i == 0, 0.0, -2.0 / s - hr / (s * ri)))
+    has_above, has_below = i < N, i > 0
+    Kv = sp.csr_matrix((np.concatenate([above[has_above], below[has_below]]),
+                        (np.concatenate([row[has_above], row[has_below]]),
+                         np.concatenate([(i * (M + 1) + j)[has_above],
+                                         ((i - 1) * (M + 1) + j)[has_below]]))),
+                       shape=((N + 1) * (M + 1), v_e.shape[0]))
+    # the wall: v = v_wall enters v_r (one-sided) and v / r
+    wall = i == 0
+    Kd = sp.csr_matrix((-(2.0 / h[0] + 1.0 / r[0]) * np.ones(wall.sum()),
+                        (row[wall], off_vw + j[wall])), shape=((N + 1) * (M + 1), u_e.shape[1]))
+    return (Kv @ v_e + Ku @ u_e + Kd).tocsr()
+
+
 def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter") -> Discretisation:
     """Assemble the strain-rate operators on the grid ``r`` x ``theta`` (see module doc).
 
@@ -150,24 +188,9 @@ def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter") -> Disc
     g_rr = (D @ u_e).tocsr()
 
     # g_rtheta at nodes: v_r + (u_theta - v) / r; zero on theta = 0, pi by symmetry.
-    jin = np.arange(1, M)
-    zero_row = sp.csr_matrix((1, na))
-    blocks = []
-    for i in range(N + 1):
-        if i == 0:
-            vn = sp.csr_matrix((np.ones(jin.size), (np.arange(jin.size), off_vw + jin)),
-                               shape=(jin.size, na))
-            vr = (v_e[ev(0, jin)] - vn) * (2.0 / h[0])
-        elif i == N:
-            vn = sp.csr_matrix((jin.size, na))
-            vr = -v_e[ev(N - 1, jin)] * (2.0 / h[N - 1])
-        else:
-            hl, hr = h[i - 1], h[i]
-            vn = (v_e[ev(i, jin)] * hl + v_e[ev(i - 1, jin)] * hr) / (hl + hr)
-            vr = (v_e[ev(i, jin)] - v_e[ev(i - 1, jin)]) * (2.0 / (hl + hr))
-        uth = sp.diags(2.0 / (dth[jin] + dth[jin - 1])) @ (u_e[eu(i, jin)] - u_e[eu(i, jin - 1)])
-        blocks += [zero_row, vr + (uth - vn) / r[i], zero_row]
-    g_rt = sp.vstack(blocks).tocsr()
+    # Node (i, j), 0 < j < M, is row i (M + 1) + j: a combination of rows of v_e and u_e
+    # (and, at the wall, of the v_wall column).
+    g_rt = _g_rtheta(r, h, dth, v_e, u_e, off_vw)
 
     # w_r on radial edges and w_theta / r on azimuthal edges
     ii, jj = np.meshgrid(np.arange(N), np.arange(M + 1), indexing="ij")
