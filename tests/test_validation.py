@@ -122,6 +122,8 @@ def test_every_check_reports(report):
      consistency.symmetries, "consistency.symmetry_ends"),
     (lambda ds: ds["R_outer"].values.__setitem__((0, 3, 7), 1.0),
      consistency.convergence, "consistency.domain"),
+    (lambda ds: ds["Fx"].values.__setitem__((0, 3, 7), 1e-3 * abs(ds["Fz"].values[0, 3, 7])),
+     consistency.symmetries, "consistency.drag_signs"),
 ])
 def test_corrupted_table_fails_the_right_check(table, corrupt, check, key):
     assert _by_id(check(Inputs(table, {})))[key].status == "pass"
@@ -222,3 +224,12 @@ def test_render_markdown_and_csv(report, tmp_path):
     out = write_text_atomic(text, tmp_path / "sub" / "validation.md")
     assert out.read_text() == text
     assert [p.name for p in out.parent.iterdir()] == ["validation.md"]
+
+
+def test_symmetry_zero_noise_is_not_a_wrong_sign(table):
+    """F_z(pi/2) = +4e-11 |F| (as the conic solver gives) is a zero, not drag aiding motion."""
+    noisy = table.copy(deep=True)
+    noisy["Fz"].values[..., -1] = 4e-11 * np.abs(noisy["Fx"].values[..., -1])
+    got = _by_id(consistency.symmetries(Inputs(noisy, {})))
+    assert got["consistency.drag_signs"].status == "pass"
+    assert got["consistency.symmetry_ends"].status == "pass"

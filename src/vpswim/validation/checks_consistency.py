@@ -65,8 +65,13 @@ def symmetries(inp: Inputs) -> list[Check]:
 
     def sign_count() -> Check:
         ds = inp.need_table()
-        bad = int((ds["Fx"].values > 0).sum() + (ds["Fz"].values > 0).sum())
-        return signs.verdict(bad, bad == 0, "none", f"of {2 * ds['Fx'].size} values")
+        Fx, Fz = ds["Fx"].values, ds["Fz"].values
+        # A symmetry zero (Fx at delta = 0, Fz at pi/2) is solver noise of either sign; the
+        # end check bounds it by 1e-6 |F|, so only a value above that counts here.
+        noise = 1e-6 * np.hypot(Fx, Fz)
+        bad = int((Fx > noise).sum() + (Fz > noise).sum())
+        return signs.verdict(bad, bad == 0, "none",
+                             f"of {2 * Fx.size} values (positive beyond 1e-6 |F|)")
 
     def extended() -> Check:
         ds = inp.need_table()
