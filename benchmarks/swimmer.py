@@ -1,15 +1,17 @@
 """Benchmark of the swimmer solver (issue 2): one W_s solve and a 3 n x 7 B_s x 200 a sweep.
 
-Run ``python benchmarks/swimmer.py``. Two force laws are timed: an analytic
-callable with the structure of §2.1 (the reorientation window (2.9), the
-plastic limit (3.6) and the low-Bi limits) and a :class:`vpswim.table.ForceTable`
-interpolating a synthetic table built from the same law (``tests/synthetic.py``),
-which stands in for the real force table until it exists.
+Run ``python benchmarks/swimmer.py [--table results/table.nc]``. The force laws
+timed: an analytic callable with the structure of §2.1 (the reorientation window
+(2.9), the plastic limit (3.6) and the low-Bi limits), a
+:class:`vpswim.table.ForceTable` interpolating a synthetic table built from the same
+law (``tests/synthetic.py``), and, with ``--table``, a ForceTable over a force table
+the workflow built.
 Goals on a 2-core machine: one solve <= 5 ms, the sweep <= 30 s.
 """
 
 from __future__ import annotations
 
+import argparse
 import sys
 import time
 from pathlib import Path
@@ -52,10 +54,15 @@ def time_sweep(law) -> tuple[float, float, bool]:
 
 
 def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--table", help="also time a ForceTable over this force table (NetCDF)")
+    args = p.parse_args()
     laws = {
         "analytic law": synthetic_forces,
         "ForceTable (synthetic table)": ForceTable(synthetic_table(n_values=N_VALUES)),
     }
+    if args.table:
+        laws["ForceTable (--table)"] = ForceTable.from_netcdf(args.table)
     for name, law in laws.items():
         t_one, cpu_one, W = time_one_solve(law)
         t_sweep, cpu, ok = time_sweep(law)
