@@ -40,7 +40,6 @@ TARGETS = wc.figure_targets(config)
 wildcard_constraints:
     n=r"[0-9.e+-]+",
     Bi=r"[0-9.e+-]+",
-    delta=r"[0-9.e+-]+",
     N=r"[2-9]",
 
 
