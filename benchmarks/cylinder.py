@@ -8,10 +8,17 @@ Usage::
 For each case and method it prints iterations, seconds, Fx, Fz, the energy
 gap, the peak resident memory of the process that ran the solve (each solve runs
 in a fresh process, so the figure includes Clarabel's native memory and the
-interpreter with vpswim imported) and the relative change of
+interpreter with vpswim imported), the one-time warm-up of that process and the
+relative change of
 (Fx, Fz) when the resolution is doubled. With two or more methods it also
 prints, per case, the time ratio and the relative force difference of each
 method against the first, and the median and total time ratios.
+
+The warm-up is a ``coarse`` solve of WARMUP by the same method, run in the worker
+before the timed solve and reported apart from it: it pays the lazy imports and
+first-call set-up (about 0.3 s for either method), which a table job pays once for the
+30 solves of its row (workflow/rules/table.smk) and a benchmark of one solve per
+process would otherwise charge to every case.
 """
 
 from __future__ import annotations
@@ -38,6 +45,8 @@ CASES: dict[str, tuple[float, float, float]] = {
     "n0.5_Bi10_perp": (0.5, 10.0, math.pi / 2),
     "n2_Bi10_perp": (2.0, 10.0, math.pi / 2),
 }
+#: The warm-up solve (n, Bi, delta) of each worker process.
+WARMUP = (1.0, 1.0, math.pi / 2)
 #: A resolution and the one with twice the cells in each direction.
 DOUBLED = {"coarse": "default", "default": "paper"}
 
@@ -50,12 +59,16 @@ def doubled(resolution: str | int) -> str | int | None:
 
 
 def _solve(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
-    """One solve in this process: the solution, its wall time and the process's peak RSS."""
+    """One solve in this process after a warm-up solve: the solution, its wall time, the
+    warm-up's wall time and the process's peak RSS."""
+    start = time.perf_counter()
+    solve_cylinder(*WARMUP, method=method, resolution="coarse")
+    warmup = time.perf_counter() - start
     start = time.perf_counter()
     sol = solve_cylinder(*case, method=method, resolution=resolution)
     seconds = time.perf_counter() - start
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
-    return {"sol": sol, "seconds": seconds, "peak_MB": peak}
+    return {"sol": sol, "seconds": seconds, "warmup": warmup, "peak_MB": peak}
 
 
 def run(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
@@ -86,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
     fine = None if args.no_double else doubled(resolution)
     print(f"# resolution {resolution}, doubled {fine}, methods {methods}", flush=True)
     print(f"{'case':17s} {'method':6s} {'iters':>6s} {'sec':>8s} {'Fx':>14s} {'Fz':>14s} "
-          f"{'gap':>8s} {'MB':>7s} {'dF(2x)':>8s} conv", flush=True)
+          f"{'gap':>8s} {'MB':>7s} {'warm s':>6s} {'dF(2x)':>8s} conv", flush=True)
     times: dict[str, list[float]] = {m: [] for m in methods}
     results: dict[str, dict[str, dict]] = {}
     for name in cases:
@@ -99,6 +112,7 @@ def main(argv: list[str] | None = None) -> int:
             results[name][method] = out
             print(f"{name:17s} {method:6s} {sol.iterations:6d} {out['seconds']:8.2f} "
                   f"{sol.Fx:14.7g} {sol.Fz:14.7g} {sol.energy_gap:8.1e} {out['peak_MB']:7.1f} "
+                  f"{out['warmup']:6.2f} "
                   f"{change:8.1e} {int(sol.converged)}", flush=True)
         for method in methods[1:]:
             a, b = results[name][methods[0]], results[name][method]

@@ -89,7 +89,7 @@ GDOT_TOL = 1e-4
 DEFAULT_TOL = 1e-8
 DEFAULT_TOL_POWER = 1e-9
 SMALL_DELTA = 0.1
-#: Relative duality-gap tolerance at delta < SMALL_DELTA. There Fx carries a share
+#: Relative duality-gap tolerance where Fx is a small share of D (SIGMA_TIGHT). Fx carries a share
 #: sigma = |Fx sin delta| / D of the dissipation down to 1e-7 in the window at large Bi,
 #: and the interior-point iterate's Fx is wrong by far more than its gap: at 40^2, with
 #: the gap at 1e-9 (Solved), Fx was off by 10.7 % (n = 1/2, Bi = 4096, delta = 1e-6),
@@ -101,6 +101,13 @@ SMALL_DELTA = 0.1
 #: Richardson levels, 4 % of points) is re-solved at the plain tolerance (recorded in
 #: grid["clarabel_gap_tol"]) rather than failing the point into a retry at ``paper``.
 WINDOW_GAP_TOL = 1e-13
+#: The tight gap is asked for only where the probe's dissipation share of Fx,
+#: sigma = |Fx sin delta| / D, is below SIGMA_TIGHT: the interior-point error of Fx grows
+#: as sigma falls. At 40^2, the plain tolerance against the tight solve moved Fx by
+#: 1.5e-7 (sigma = 0.093: n = 1, Bi = 100, delta = 0.05), 0 (0.043), 5.9e-6 (0.015),
+#: 1.1e-5 (2.1e-3), 7.7e-5 (1.8e-3, n = 2), 1.2e-3 (1.9e-5), 2.1e-3 (3.5e-5, n = 2) and
+#: 11 % (5.3e-7). At delta = 0 (U_x = 0) there is no Fx to resolve.
+SIGMA_TIGHT = 1e-2
 #: Past the window's edge, s = alpha_n Bi^(2/(n+1)) delta > S_EDGE (the linear sheath law
 #: (A16) reaches the force-angle plateau at s ~ 4.3), R is at least R_EDGE: the probe then
 #: sees only the thin axial sheath (r_y ~ 1.006 at n = 1/2, Bi = 4096) and R ~ 1.01 forbids
@@ -229,13 +236,19 @@ def settings(resolution: str | int) -> dict:
     return {"spec": _spec(resolution), "probe": PROBE, "margin": MARGIN,
             "r_probe_min": R_PROBE_MIN, "grow": [GROW, MAX_GROW], "edge": [S_EDGE, R_EDGE],
             "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL,
-            "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, MIN_TOL],
+            "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
+                    MIN_TOL],
             "gap_tol": GAP_TOL,
             "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE]}
 
 
 def _outer_radius(r_y: np.ndarray) -> float:
     return 1.0 + MARGIN * (float(np.nanmax(r_y)) - 1.0)
+
+
+def _gap_tol(U: tuple[float, float], Fx: float, D: float) -> float | None:
+    """WINDOW_GAP_TOL where sigma = |Fx U_x| / D of a probe is below SIGMA_TIGHT, else None."""
+    return WINDOW_GAP_TOL if 0.0 < abs(Fx * U[0]) < SIGMA_TIGHT * D else None
 
 
 def solve(
@@ -257,8 +270,9 @@ def solve(
         A key of :data:`PRESETS` or an integer k (a plain k x k grid, no extrapolation).
     tol
         Clarabel's relative gap and feasibility tolerance (if None: DEFAULT_TOL, or
-        DEFAULT_TOL_POWER for n != 1 at delta < SMALL_DELTA); at delta < SMALL_DELTA the
-        duality gap is driven down to WINDOW_GAP_TOL whatever ``tol``.
+        DEFAULT_TOL_POWER for n != 1 at delta < SMALL_DELTA); where the probe's (or the
+        warm start's) sigma = |Fx sin delta| / D is below SIGMA_TIGHT the duality gap is
+        driven down to WINDOW_GAP_TOL whatever ``tol``.
     warm_start
         A solution at a neighbouring point: its outer yield radius sets R and the
         probe solve is skipped.
@@ -277,16 +291,18 @@ def solve(
     if tol is None:
         tol = DEFAULT_TOL_POWER if n != 1.0 and delta < SMALL_DELTA else DEFAULT_TOL
     tol = float(tol)
-    tols = (tol, WINDOW_GAP_TOL if delta < SMALL_DELTA else None)
     spec = _spec(resolution)
     # exact at delta = pi/2 (cos gives 6e-17), where the program drops w (conic_discrete.restrict)
     U = (1.0, 0.0) if delta == 0.5 * math.pi else (math.sin(delta), math.cos(delta))
     levels: list[_Level] = []
     if warm_start is not None and np.isfinite(warm_start.r_yield).all():
         R = _outer_radius(warm_start.r_yield)
+        Fx, D = warm_start.Fx, warm_start.D
     else:
         R = max(R_PROBE_MIN, 1.0 + 2.0 * (axial.plug_radius(n, Bi) - 1.0))
-        R = _outer_radius(_inside(n, Bi, U, R, PROBE, tols, levels).r_y)
+        probe = _inside(n, Bi, U, R, PROBE, (tol, None), levels)
+        R, Fx, D = _outer_radius(probe.r_y), float(probe.res.F[0]), probe.D
+    tols = (tol, _gap_tol(U, Fx, D))
     if delta > 0.0 and float(window_coordinate(delta, n, Bi)) > S_EDGE:
         R = max(R, R_EDGE)
     fine = _inside(n, Bi, U, R, spec, tols, levels)

@@ -86,7 +86,13 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     given, a tighter one for the duality gap alone.
 
     Iterative refinement of the KKT solves is off (it cost ~40% of the time and
-    changed the forces by < 1e-7) unless a first attempt ends unsolved.
+    changed the forces by < 1e-7) unless a first attempt ends unsolved, or the program
+    is the quadratic one (n = 1) and ``gap_tol`` is asked for: on 20 window points of
+    the default table (40^2, gap 1e-13) 13 of those solves stalled without it at a
+    primal residual of ~1e-3 and fell back to ``tol``, while with it 17 reached the gap
+    in 16-18 iterations, in 0.6 of the time of stall and fallback (Fx moved by up to
+    1.1e-3). The rotated-cone programs (n = 1/2, 2) reached the gap without it, and it
+    made them 1.2-1.5 times slower.
     """
     G, a = disc.G, disc.weight
     nq, ny = a.size, G.shape[1]
@@ -148,7 +154,8 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     # the plain tolerance, then ten times looser (the energy gap of the assembled
     # solution still certifies it; ``gap_tol`` records what the accepted solve asked for).
     tight = tol if gap_tol is None else min(tol, gap_tol)
-    for refine, gap, feas in ((False, tight, tol), (True, tol, tol), (True, 10 * tol, 10 * tol)):
+    first = n == 1.0 and gap_tol is not None
+    for refine, gap, feas in ((first, tight, tol), (True, tol, tol), (True, 10 * tol, 10 * tol)):
         settings = clarabel.DefaultSettings()
         settings.verbose = False
         settings.tol_gap_rel = gap
