@@ -91,6 +91,49 @@ def test_deep_window_converges_to_the_linear_law() -> None:
     assert ratio[2] == pytest.approx(1.0, abs=0.03)
 
 
+@pytest.mark.parametrize("n, Bi, delta, R", [(1.0, 64.0, 0.01, 3.4), (1.0, 100.0, 0.05, 3.9),
+                                          (2.0, 256.0, 0.02, 3.0)])
+def test_plain_tolerance_suffices_where_sigma_is_large(n, Bi, delta, R) -> None:
+    """Where Fx carries sigma = |Fx sin delta| / D >= SIGMA_TIGHT of the dissipation, the
+    plain tolerance gives the Fx of a duality gap of WINDOW_GAP_TOL (24^2 on a fixed R),
+    and solve() does not ask for the tight gap."""
+    from vpswim.cylinder.conic_program import solve_program
+
+    U = (math.sin(delta), math.cos(delta))
+    tol = conic.DEFAULT_TOL if n == 1.0 else conic.DEFAULT_TOL_POWER
+    disc = conic.discretise(n, Bi, R, conic.PRESETS["coarse"], U)
+    plain = solve_program(disc, n, Bi, U, tol)
+    tight = solve_program(disc, n, Bi, U, tol, conic.WINDOW_GAP_TOL)
+    assert tight.gap_tol == conic.WINDOW_GAP_TOL
+    D = float(np.sum(disc.weight * (tight.gammadot ** (n + 1.0) + Bi * tight.gammadot)))
+    assert abs(tight.F[0] * U[0]) / D >= conic.SIGMA_TIGHT
+    assert plain.F[0] == pytest.approx(tight.F[0], rel=3e-5)
+    assert _solve(n, Bi, delta).grid["clarabel_tol"][1] is None
+
+
+def test_quadratic_window_solve_reaches_the_tight_gap() -> None:
+    """n = 1, Bi = 100, delta = 1e-3 (sigma = 5e-4): the tight gap is asked for and, with
+    iterative refinement from the start, reached on the 24^2 grid (without it Clarabel
+    stalls at a primal residual of ~1e-3 and falls back to the plain tolerance)."""
+    sol = _solve(1.0, 100.0, 1e-3)
+    assert sol.converged, sol.reason
+    assert sol.grid["clarabel_tol"][1] == conic.WINDOW_GAP_TOL
+    assert sol.grid["clarabel_gap_tol"][0] == conic.WINDOW_GAP_TOL
+
+
+def test_outer_radius_hugs_the_window_sheath() -> None:
+    """n = 1, Bi = 362, delta = 6.72e-4 (s = 2.2, mid-window): the yielded zone is the
+    axial sheath (r_y = 1.09 on every grid), so R - 1 is refitted to MARGIN (r_y - 1)
+    and Fx converges under refinement (24^2 -> 48^2 within 2 %). With the probe's R
+    (2.85) the 40^2 and 64^2 values were 6 % apart and 13 % above the limit."""
+    sols = [_solve(1.0, 362.03867196751236, 6.72e-4, resolution=k) for k in (24, 48)]
+    for sol in sols:
+        assert sol.converged, sol.reason
+        assert sol.grid["R"] - 1.0 <= conic.SHRINK * conic.MARGIN * (sol.r_yield.max() - 1.0)
+    assert sols[1].Fx == pytest.approx(sols[0].Fx, rel=0.02)
+    assert abs(sols[1].Fx) < abs(sols[0].Fx)
+
+
 def test_force_angle_does_not_overshoot_at_the_window_edge() -> None:
     """n = 1/2, Bi = 4096: across the window's outer edge (s = alpha_n Bi^(2/(n+1)) delta =
     4.3 ... 50) |Fx/Fz| rises monotonically to its plateau (figure 8). With R set from the

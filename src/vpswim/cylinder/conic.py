@@ -11,8 +11,10 @@ discrete optimum (``energy_gap`` measures how well the solver reached it).
 The outer radius R is chosen from the solution: a 16 x 16 probe solve (R grown
 four-fold while the yielded zone reaches it) locates the outer yield radius r_y,
 and the production grid ends at 1 + MARGIN (max r_y - 1) (R - 1 grown GROW-fold and
-re-solved while its yielded zone still reaches R). The probe is the same for every preset, so
-grids of one case at different resolutions are refinements of one mapping, and the
+re-solved while its yielded zone still reaches R, and refitted once to the production
+grid's own r_y where the probe's was more than SHRINK times too wide). The probe is the
+same for every preset, so grids of one case at different resolutions share one mapping
+(unless the refit moves R), and the
 ``default`` and ``paper`` presets Richardson-extrapolate F and D from three of them.
 The radial grid is uniform in log r with tanh clustering at the wall so that
 the viscous wall layer of thickness Bi^(-1/(n+1)) (A9) holds a fraction
@@ -117,6 +119,15 @@ SIGMA_TIGHT = 1e-2
 #: R < 2.
 S_EDGE = 4.0
 R_EDGE = 2.0
+#: R is refitted to the production grid's own outer yield radius (R - 1 = MARGIN (r_y - 1),
+#: at least the R_EDGE floor) and the grid re-solved when the probe's R - 1 was more than
+#: SHRINK times that: the probe can see a yielded zone far wider than the thin sheath of the
+#: window, and the cells between the sheath and R are then lost to it. At n = 1, Bi = 362,
+#: delta = 6.72e-4 (s = 2.2) every grid puts the yield surface at r = 1.09, yet the probe set
+#: R = 2.85 (1.52 in another run) and the 40^2 Fx was 13 % (6 %) above its limit: on 40^2,
+#: 64^2 Fx = -2962, -2786 (R = 2.85); on 40^2, 64^2, 96^2 -2697, -2651, -2631 (R = 1.3) and
+#: -2637, -2623, -2617 (R = 1.135).
+SHRINK = 2.0
 #: Largest energy gap |D + F.U| / D on the finest grid of a certified solution (the
 #: force goal is 3e-3);
 #: a larger gap triggers a re-solve with a tolerance ten times tighter, down to MIN_TOL.
@@ -152,7 +163,7 @@ def wall_layer(n: float, Bi: float) -> float:
     return min(1.0, xi_p * Bi ** (-1.0 / (n + 1.0)))
 
 
-def _discretise(n: float, Bi: float, R: float, spec: dict, U: tuple[float, float]
+def discretise(n: float, Bi: float, R: float, spec: dict, U: tuple[float, float]
                 ) -> Discretisation:
     """The grid's discretisation, restricted to psi (w) alone for U = (1, 0) ((0, 1))."""
     slope = math.log1p(wall_layer(n, Bi)) / spec["wall"]
@@ -198,7 +209,7 @@ class _Level:
 
 def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
          tols: tuple[float, float | None]) -> _Level:
-    disc = _discretise(n, Bi, R, spec, U)
+    disc = discretise(n, Bi, R, spec, U)
     res = solve_program(disc, n, Bi, U, *tols)
     log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
     gd = res.gammadot
@@ -235,6 +246,7 @@ def settings(resolution: str | int) -> dict:
     extrapolation's order range (the workflow reuses a cached point only if they match)."""
     return {"spec": _spec(resolution), "probe": PROBE, "margin": MARGIN,
             "r_probe_min": R_PROBE_MIN, "grow": [GROW, MAX_GROW], "edge": [S_EDGE, R_EDGE],
+            "shrink": SHRINK,
             "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL,
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
                     MIN_TOL],
@@ -303,10 +315,14 @@ def solve(
         probe = _inside(n, Bi, U, R, PROBE, (tol, None), levels)
         R, Fx, D = _outer_radius(probe.r_y), float(probe.res.F[0]), probe.D
     tols = (tol, _gap_tol(U, Fx, D))
-    if delta > 0.0 and float(window_coordinate(delta, n, Bi)) > S_EDGE:
-        R = max(R, R_EDGE)
+    floor = R_EDGE if delta > 0.0 and float(window_coordinate(delta, n, Bi)) > S_EDGE else 1.0
+    R = max(R, floor)
     fine = _inside(n, Bi, U, R, spec, tols, levels)
     R = float(fine.disc.r[-1])
+    fitted = max(_outer_radius(fine.r_y), floor)
+    if fitted - 1.0 < (R - 1.0) / SHRINK:
+        fine = _inside(n, Bi, U, fitted, spec, tols, levels)
+        R = float(fine.disc.r[-1])
     coarse = []
     if spec.get("richardson"):
         for k in (2, 4):

@@ -79,11 +79,13 @@ SOLVED = ("Solved", "AlmostSolved")
 
 
 def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, float],
-                  tol: float, gap_tol: float | None = None) -> ConicResult:
+                  tol: float, gap_tol: float | None = None, refine: bool | None = None
+                  ) -> ConicResult:
     """Build and solve the conic program; return the fields and dual forces.
 
     ``tol`` is Clarabel's relative feasibility and duality-gap tolerance; ``gap_tol``, if
-    given, a tighter one for the duality gap alone.
+    given, a tighter one for the duality gap alone; ``refine`` overrides the rule below
+    for the first attempt (benchmarks/window_tolerance.py compares the two).
 
     Iterative refinement of the KKT solves is off (it cost ~40% of the time and
     changed the forces by < 1e-7) unless a first attempt ends unsolved, or the program
@@ -154,7 +156,7 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     # the plain tolerance, then ten times looser (the energy gap of the assembled
     # solution still certifies it; ``gap_tol`` records what the accepted solve asked for).
     tight = tol if gap_tol is None else min(tol, gap_tol)
-    first = n == 1.0 and gap_tol is not None
+    first = (n == 1.0 and gap_tol is not None) if refine is None else refine
     for refine, gap, feas in ((first, tight, tol), (True, tol, tol), (True, 10 * tol, 10 * tol)):
         settings = clarabel.DefaultSettings()
         settings.verbose = False
