@@ -145,6 +145,28 @@ def test_force_angle_does_not_overshoot_at_the_window_edge() -> None:
     assert max(ratio) < 2.4
 
 
+def test_richardson_extrapolates_only_monotone_levels() -> None:
+    """f = 1 + h^2 on h = 1, 2, 4 is extrapolated exactly (order 2, error estimate = the
+    correction); a sequence that is not monotone is returned unextrapolated with the last
+    difference as its error estimate."""
+    value, order, error = conic.richardson(np.array([2.0, 5.0, 17.0]))
+    assert (value, order, error) == pytest.approx((1.0, 2.0, 1.0))
+    value, order, error = conic.richardson(np.array([1.0, 1.1, 0.95]))
+    assert value == 1.0 and math.isinf(order) and error == pytest.approx(0.1)
+
+
+def test_far_field_axial_drag_against_the_exact_solution() -> None:
+    """n = 2, Bi = 2^-9.5, delta = 0: the default preset's Fz against (A8). Its three levels
+    are not monotone; extrapolated at order 1.5 they were 0.89 % off, the finest is 0.11 %
+    off, and the error estimate covers it."""
+    n, Bi = 2.0, 2.0**-9.5
+    sol = _solve(n, Bi, 0.0, resolution="default")
+    exact = axial.axial_solution(n, Bi).Fz
+    assert sol.grid["richardson_orders"][1] is None
+    assert sol.Fz == pytest.approx(exact, rel=2e-3)
+    assert sol.Fz_error >= abs(sol.Fz - exact)
+
+
 def test_grid_convergence_order() -> None:
     """An oblique case converges at an observed order of at least 1.3 in Fx and Fz.
 

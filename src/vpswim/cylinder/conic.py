@@ -48,7 +48,8 @@ QUADRATURE = "diagonal"
 #: Richardson extrapolation: the order is observed per quantity from three nested
 #: grids (N, N/2, N/4) and clipped to ORDER_RANGE (measured on finer grids: Fx 1.4-1.8,
 #: Fz 2-2.8, n = 1/2 at low Bi ~1; an N/4 grid is too coarse to be trusted below
-#: 1.5); RICHARDSON_ORDER stands in when the three values are not monotone.
+#: 1.5); RICHARDSON_ORDER stands in when the differences do not shrink, and a sequence
+#: that is not monotone is not extrapolated (:func:`richardson`).
 RICHARDSON_ORDER = 1.5
 ORDER_RANGE = (1.5, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson``
@@ -251,7 +252,7 @@ def settings(resolution: str | int) -> dict:
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
                     MIN_TOL],
             "gap_tol": GAP_TOL,
-            "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE]}
+            "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE, "monotone only"]}
 
 
 def _outer_radius(r_y: np.ndarray) -> float:
@@ -342,38 +343,46 @@ def solve(
     return sol
 
 
-def richardson(f: np.ndarray) -> tuple[float, float]:
-    """Extrapolate f = (f_N, f_N/2, f_N/4) from nested grids; return (value, order).
+def richardson(f: np.ndarray) -> tuple[float, float, float]:
+    """Extrapolate f = (f_N, f_N/2, f_N/4) from nested grids; return (value, order, error).
 
-    The order p = log2((f_N/4 - f_N/2) / (f_N/2 - f_N)), clipped to ORDER_RANGE,
-    or RICHARDSON_ORDER if the sequence is not monotone.
+    The order p = log2((f_N/4 - f_N/2) / (f_N/2 - f_N)), clipped to ORDER_RANGE, or
+    RICHARDSON_ORDER if the differences do not shrink; the error estimate is the size of
+    the correction. If the sequence is not monotone the coarse levels are not in the
+    asymptotic range and nothing is extrapolated: the value is f_N, the order inf and the
+    error estimate |f_N - f_N/2|. (At delta = 0, n = 2, Bi <= 2^-5, where (A8) is exact,
+    Fz's levels are not monotone at 28 of 141 table points: the extrapolation at order 1.5
+    was off by a median 0.054 % (max 0.89 %), f_N by 0.024 % (max 0.12 %).)
     """
     d1, d2 = f[0] - f[1], f[1] - f[2]
+    if d1 * d2 < 0.0:
+        return float(f[0]), math.inf, float(abs(d1))
     ratio = d2 / d1 if d1 != 0.0 else 0.0
     p = float(np.clip(math.log2(ratio), *ORDER_RANGE)) if ratio > 1.0 else RICHARDSON_ORDER
-    return float(f[0] + d1 / (2.0**p - 1.0)), p
+    correction = d1 / (2.0**p - 1.0)
+    return float(f[0] + correction), p, float(abs(correction))
 
 
 def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _Level,
               coarse: list[_Level], R: float, spec: dict, tols: tuple[float, float | None]
               ) -> CylinderSolution:
     """Assemble the solution; with ``coarse`` (the same R, 1/2 and 1/4 of the cells)
-    Fx, Fz and D are Richardson-extrapolated and the size of each correction is
-    recorded in ``grid`` as its error estimate."""
+    Fx, Fz and D are Richardson-extrapolated where their levels are monotone, and each
+    error estimate (:func:`richardson`) is recorded in ``grid`` (an order of None: not
+    extrapolated)."""
     disc, res, r_y = fine.disc, fine.res, fine.r_y
     F, D = np.array(res.F, dtype=float), fine.D
     grid_extra: dict = {}
     if coarse:
         seq = [fine, *coarse]
-        (Fx_r, px), (Fz_r, pz), (D, _) = (
+        (Fx_r, px, ex), (Fz_r, pz, ez), (D, _, _) = (
             richardson(np.array(v)) for v in ([lv.res.F[0] for lv in seq],
                                               [lv.res.F[1] for lv in seq], [lv.D for lv in seq]))
-        grid_extra = {"richardson_orders": [px, pz],
+        grid_extra = {"richardson_orders": [None if math.isinf(p) else p for p in (px, pz)],
                       "levels": [[lv.disc.r.size - 1, float(lv.res.F[0]), float(lv.res.F[1]),
                                   lv.D] for lv in seq],
                       "Fx_unextrapolated": float(F[0]), "Fz_unextrapolated": float(F[1]),
-                      "Fx_error_estimate": float(abs(Fx_r - F[0])),
-                      "Fz_error_estimate": float(abs(Fz_r - F[1]))}
+                      "Fx_error_estimate": ex, "Fz_error_estimate": ez}
         F = np.array([Fx_r, Fz_r])
     Fx, Fz = float(F[0]), float(F[1])
     # The certificate is the energy identity on the finest grid solved: how well the
