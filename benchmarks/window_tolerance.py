@@ -27,7 +27,6 @@ import time
 from pathlib import Path
 
 import netCDF4
-import numpy as np
 
 from vpswim.cylinder import conic
 from vpswim.cylinder.conic_program import solve_program
@@ -74,8 +73,7 @@ def main(argv: list[str] | None = None) -> int:
             totals[name][1] += res[name].iterations
             totals[name][2] += int(gap_tol is not None and res[name].gap_tol <= gap_tol)
         ref = res["tight+refine"]
-        gd = ref.gammadot
-        sigma = abs(ref.F[0] * U[0]) / float(np.sum(disc.weight * (gd ** (n + 1) + Bi * gd)))
+        sigma = abs(ref.F[0] * U[0]) / conic.dissipation(disc, ref, n, Bi)
         cols = " | ".join(f"{k} {r.status[:12]:12s} gap {r.gap_tol:.0e} it {r.iterations:3d}"
                           for k, r in res.items())
         moves = ", ".join(f"{k} {abs(res[k].F[0] / ref.F[0] - 1.0):.1e}"

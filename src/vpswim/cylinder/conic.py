@@ -208,14 +208,18 @@ class _Level:
     D: float
 
 
+def dissipation(disc: Discretisation, res: ConicResult, n: float, Bi: float) -> float:
+    """D = sum_q a_q (gdot^(n+1) + Bi gdot) of a solve (the dissipation of (A6))."""
+    gd = res.gammadot
+    return float(np.sum(disc.weight * (gd ** (n + 1.0) + Bi * gd)))
+
+
 def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
          tols: tuple[float, float | None]) -> _Level:
     disc = discretise(n, Bi, R, spec, U)
     res = solve_program(disc, n, Bi, U, *tols)
     log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
-    gd = res.gammadot
-    D = float(np.sum(disc.weight * (gd ** (n + 1.0) + Bi * gd)))
-    return _Level(disc, res, _outer_yield(disc, res, n, Bi), D)
+    return _Level(disc, res, _outer_yield(disc, res, n, Bi), dissipation(disc, res, n, Bi))
 
 
 def _inside(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
@@ -319,11 +323,10 @@ def solve(
     floor = R_EDGE if delta > 0.0 and float(window_coordinate(delta, n, Bi)) > S_EDGE else 1.0
     R = max(R, floor)
     fine = _inside(n, Bi, U, R, spec, tols, levels)
-    R = float(fine.disc.r[-1])
     fitted = max(_outer_radius(fine.r_y), floor)
-    if fitted - 1.0 < (R - 1.0) / SHRINK:
+    if fitted - 1.0 < (float(fine.disc.r[-1]) - 1.0) / SHRINK:
         fine = _inside(n, Bi, U, fitted, spec, tols, levels)
-        R = float(fine.disc.r[-1])
+    R = float(fine.disc.r[-1])
     coarse = []
     if spec.get("richardson"):
         for k in (2, 4):
