@@ -4,6 +4,11 @@ Usage::
 
     python benchmarks/cylinder.py --methods alg2[,conic] [--resolution default]
                                   [--cases n1_Bi10_perp,...] [--no-double]
+                                  [--table-sample K [--seed S] [--config config.yaml]]
+
+``--table-sample K`` replaces the fixed case set by K points drawn at random (seed S)
+from the force table of the config: a sample weighted as the table is (half of its Bi
+are below 3, one delta in 30 is pi/2), so its median ratio is the table's typical one.
 
 For each case and method it prints iterations, seconds, Fx, Fz, the energy
 gap, the peak resident memory of the process that ran the solve (each solve runs
@@ -26,12 +31,16 @@ from __future__ import annotations
 import argparse
 import math
 import multiprocessing
+import random
 import resource
 import statistics
 import sys
 import time
 
+import yaml
+
 from vpswim.cylinder import METHODS, solve_cylinder
+from vpswim.workflow_config import check_config, points
 
 #: name -> (n, Bi, delta)
 CASES: dict[str, tuple[float, float, float]] = {
@@ -71,6 +80,14 @@ def _solve(method: str, case: tuple[float, float, float], resolution: str | int)
     return {"sol": sol, "seconds": seconds, "warmup": warmup, "peak_MB": peak}
 
 
+def table_sample(config_path: str, k: int, seed: int) -> dict[str, tuple[float, float, float]]:
+    """k (n, Bi, delta) points drawn without replacement from the config's force table."""
+    with open(config_path) as fh:
+        grid = points(check_config(yaml.safe_load(fh)))
+    drawn = random.Random(seed).sample(grid, k)
+    return {f"n{n:g}_Bi{Bi:.4g}_d{d:.3g}": (n, Bi, d) for n, Bi, d in sorted(drawn)}
+
+
 def run(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
     """One solve in a fresh process (untraced timing; peak RSS that sees native memory)."""
     with multiprocessing.get_context("spawn").Pool(1) as pool:
@@ -89,34 +106,40 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--resolution", default="default")
     parser.add_argument("--cases", default=",".join(CASES), help="comma-separated case names")
     parser.add_argument("--no-double", action="store_true", help="skip the doubled resolution")
+    parser.add_argument("--table-sample", type=int, default=0, metavar="K",
+                        help="K random points of the config's force table instead of --cases")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--config", default="config.yaml")
     args = parser.parse_args(argv)
     methods = args.methods.split(",")
-    cases = args.cases.split(",")
-    unknown = [m for m in methods if m not in METHODS] + [c for c in cases if c not in CASES]
+    case_set = (table_sample(args.config, args.table_sample, args.seed) if args.table_sample
+                else CASES)
+    cases = list(case_set) if args.table_sample else args.cases.split(",")
+    unknown = [m for m in methods if m not in METHODS] + [c for c in cases if c not in case_set]
     if unknown:
         parser.error(f"unknown method or case: {', '.join(unknown)}")
     resolution = int(args.resolution) if args.resolution.isdigit() else args.resolution
     fine = None if args.no_double else doubled(resolution)
     print(f"# resolution {resolution}, doubled {fine}, methods {methods}", flush=True)
-    print(f"{'case':17s} {'method':6s} {'iters':>6s} {'sec':>8s} {'Fx':>14s} {'Fz':>14s} "
+    print(f"{'case':24s} {'method':6s} {'iters':>6s} {'sec':>8s} {'Fx':>14s} {'Fz':>14s} "
           f"{'gap':>8s} {'MB':>7s} {'warm s':>6s} {'dF(2x)':>8s} conv", flush=True)
     times: dict[str, list[float]] = {m: [] for m in methods}
     results: dict[str, dict[str, dict]] = {}
     for name in cases:
         results[name] = {}
         for method in methods:
-            out = run(method, CASES[name], resolution)
+            out = run(method, case_set[name], resolution)
             sol = out["sol"]
-            change = rel_change(sol, run(method, CASES[name], fine)["sol"]) if fine else math.nan
+            change = rel_change(sol, run(method, case_set[name], fine)["sol"]) if fine else math.nan
             times[method].append(out["seconds"])
             results[name][method] = out
-            print(f"{name:17s} {method:6s} {sol.iterations:6d} {out['seconds']:8.2f} "
+            print(f"{name:24s} {method:6s} {sol.iterations:6d} {out['seconds']:8.2f} "
                   f"{sol.Fx:14.7g} {sol.Fz:14.7g} {sol.energy_gap:8.1e} {out['peak_MB']:7.1f} "
                   f"{out['warmup']:6.2f} "
                   f"{change:8.1e} {int(sol.converged)}", flush=True)
         for method in methods[1:]:
             a, b = results[name][methods[0]], results[name][method]
-            print(f"{name:17s} {method}/{methods[0]}: time ratio "
+            print(f"{name:24s} {method}/{methods[0]}: time ratio "
                   f"{b['seconds'] / a['seconds']:.3g}, force difference "
                   f"{rel_change(a['sol'], b['sol']):.2e}", flush=True)
     for method in methods[1:]:

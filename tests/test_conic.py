@@ -155,6 +155,20 @@ def test_richardson_extrapolates_only_monotone_levels() -> None:
     assert value == 1.0 and math.isinf(order) and error == pytest.approx(0.1)
 
 
+def test_extrapolated_dissipation_keeps_the_energy_identity() -> None:
+    """The default preset's D, F satisfy D = -F.U to the finest grid's energy gap (each
+    level satisfies it, and D takes F's Richardson correction), while D differs from the
+    finest level's; extrapolated on its own, D missed -F.U by more than the gap."""
+    delta = 0.6
+    sol = _solve(1.0, 10.0, delta, resolution="default")
+    assert sol.converged, sol.reason
+    assert None not in sol.grid["richardson_orders"]
+    D_fine = sol.grid["levels"][0][3]
+    residual = abs(sol.D + sol.Fx * math.sin(delta) + sol.Fz * math.cos(delta))
+    assert residual <= 1.001 * sol.energy_gap * D_fine + 1e-12 * D_fine
+    assert abs(sol.D - D_fine) > 100 * sol.energy_gap * D_fine
+
+
 def test_far_field_axial_drag_against_the_exact_solution() -> None:
     """n = 2, Bi = 2^-9.5, delta = 0: the default preset's Fz against (A8). Its three levels
     are not monotone; extrapolated at order 1.5 they were 0.89 % off, the finest is 0.11 %

@@ -14,8 +14,8 @@ and the production grid ends at 1 + MARGIN (max r_y - 1) (R - 1 grown GROW-fold 
 re-solved while its yielded zone still reaches R, and refitted once to the production
 grid's own r_y where the probe's was more than SHRINK times too wide). The probe is the
 same for every preset, so grids of one case at different resolutions share one mapping
-(unless the refit moves R), and the
-``default`` and ``paper`` presets Richardson-extrapolate F and D from three of them.
+(unless the refit moves R), and the ``default`` and ``paper`` presets
+Richardson-extrapolate F from three of them (and D through D = -F.U).
 The radial grid is uniform in log r with tanh clustering at the wall so that
 the viscous wall layer of thickness Bi^(-1/(n+1)) (A9) holds a fraction
 WALL_FRACTION of the radial cells.
@@ -52,8 +52,8 @@ QUADRATURE = "diagonal"
 #: that is not monotone is not extrapolated (:func:`richardson`).
 RICHARDSON_ORDER = 1.5
 ORDER_RANGE = (1.5, 2.5)
-#: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson``
-#: adds solves with 1/2 and 1/4 of the cells on the same R and extrapolates F and D.
+#: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson`` adds
+#: solves with 1/2 and 1/4 of the cells on the same R and extrapolates F (and D with it).
 #: Measured force errors against a converged reference (Richardson from 192^2, 96^2,
 #: 48^2) on the issue-3 case set (n = 1, delta = pi/2, Bi = 10..4096; Bi = 100 at
 #: delta = 0.05 and 1e-3; Bi = 1000 at delta = 1e-3; n = 1/2, 2 at Bi = 10):
@@ -256,7 +256,8 @@ def settings(resolution: str | int) -> dict:
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
                     MIN_TOL],
             "gap_tol": GAP_TOL,
-            "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE, "monotone only"]}
+            "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE, "monotone only",
+                                 "D from F"]}
 
 
 def _outer_radius(r_y: np.ndarray) -> float:
@@ -370,17 +371,21 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
               coarse: list[_Level], R: float, spec: dict, tols: tuple[float, float | None]
               ) -> CylinderSolution:
     """Assemble the solution; with ``coarse`` (the same R, 1/2 and 1/4 of the cells)
-    Fx, Fz and D are Richardson-extrapolated where their levels are monotone, and each
+    Fx and Fz are Richardson-extrapolated where their levels are monotone, and each
     error estimate (:func:`richardson`) is recorded in ``grid`` (an order of None: not
-    extrapolated)."""
+    extrapolated). D takes the correction the identity D = -F.U gives it, -U.(F - F_N):
+    every level satisfies the identity to its energy gap, so D's levels are a mixture of
+    Fx's and Fz's and have no order of their own (extrapolated on its own, D missed
+    -F.U by up to 3.5e-3 in the sixth default table, and by 1e-3 before the monotone
+    rule)."""
     disc, res, r_y = fine.disc, fine.res, fine.r_y
     F, D = np.array(res.F, dtype=float), fine.D
     grid_extra: dict = {}
     if coarse:
         seq = [fine, *coarse]
-        (Fx_r, px, ex), (Fz_r, pz, ez), (D, _, _) = (
-            richardson(np.array(v)) for v in ([lv.res.F[0] for lv in seq],
-                                              [lv.res.F[1] for lv in seq], [lv.D for lv in seq]))
+        (Fx_r, px, ex), (Fz_r, pz, ez) = (
+            richardson(np.array([lv.res.F[k] for lv in seq])) for k in (0, 1))
+        D = fine.D - (Fx_r - F[0]) * U[0] - (Fz_r - F[1]) * U[1]
         grid_extra = {"richardson_orders": [None if math.isinf(p) else p for p in (px, pz)],
                       "levels": [[lv.disc.r.size - 1, float(lv.res.F[0]), float(lv.res.F[1]),
                                   lv.D] for lv in seq],
@@ -389,12 +394,8 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         F = np.array([Fx_r, Fz_r])
     Fx, Fz = float(F[0]), float(F[1])
     # The certificate is the energy identity on the finest grid solved: how well the
-    # solver reached that discrete optimum. Extrapolated F and D (different orders) need
-    # not satisfy it, and no tighter tolerance would change that; their mismatch is
-    # recorded in grid["energy_gap_extrapolated"].
+    # solver reached that discrete optimum (the extrapolated F and D inherit it).
     energy_gap = abs(fine.D + float(np.dot(res.F, U))) / fine.D
-    if coarse:
-        grid_extra["energy_gap_extrapolated"] = abs(D + Fx * U[0] + Fz * U[1]) / D
     gd_q = np.where(_yielded(res, Bi), res.gammadot, 0.0)
     fields = disc.nodal_fields(res.y, U)
     gammadot = _nodal(disc, gd_q)
