@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from vpswim import solve_cylinder
 from vpswim.asymptotics.cylinder import FX_PLASTIC, alpha_n, powerlaw_axial_force
-from vpswim.cylinder import axial, conic
+from vpswim.cylinder import axial, conic, conic_program
 
 
 def _solve(n: float, Bi: float, delta: float, resolution: str | int = "coarse"):
@@ -282,3 +283,35 @@ def test_outer_radius_grows_past_a_weak_yielded_zone() -> None:
     assert axial.plug_radius(0.5, 1024.0) < 1.05
     assert sol.D == pytest.approx(-(sol.Fx * math.sin(1e-4) + sol.Fz * math.cos(1e-4)),
                                   rel=1e-5)
+
+
+def test_stall_callback_stops_only_a_stalled_iterate_below_its_limit() -> None:
+    """The callback fires once the gap is below the limit and has not halved in
+    STALL_ITERATIONS iterations, never while the gap still falls or is above the limit."""
+    def info(gap: float, res: float = 1e-12) -> SimpleNamespace:
+        return SimpleNamespace(gap_rel=gap, res_primal=res, res_dual=res)
+
+    falling = conic_program._stall_callback(1e-6)
+    assert not any(falling(info(10.0 ** -k)) for k in range(1, 12))
+    high = conic_program._stall_callback(1e-6)
+    assert not any(high(info(1e-5)) for _ in range(10))
+    infeasible = conic_program._stall_callback(1e-6)
+    assert not any(infeasible(info(1e-7, res=1e-5)) for _ in range(10))
+    stalled = conic_program._stall_callback(1e-6)
+    fired = [stalled(info(g)) for g in (1e-3, 1e-5, 3e-7, 2.9e-7, 2.8e-7, 2.7e-7, 2.6e-7)]
+    assert fired == [False] * 6 + [True]
+
+
+def test_stalled_solve_matches_a_tight_one() -> None:
+    """n = 2, Bi = 0.25, delta = 0.157 on 40^2: Clarabel reaches a gap of 3e-7 in ~17
+    iterations and then creeps; the stall stop ends it within a few iterations, and its
+    forces agree with a solve driven to the tight gap (no early stop) to 1e-5."""
+    n, Bi, delta = 2.0, 0.25, 0.157
+    U = (math.sin(delta), math.cos(delta))
+    disc = conic.discretise(n, Bi, 7.923, conic._spec(40), U)
+    stopped = conic_program.solve_program(disc, n, Bi, U, 1e-8)
+    tight = conic_program.solve_program(disc, n, Bi, U, 1e-8, gap_tol=1e-13)
+    assert stopped.status == conic_program.STALLED and stopped.iterations < 30
+    assert stopped.gap <= conic_program.STALL_FACTOR * 1e-8
+    assert stopped.F == pytest.approx(tight.F, rel=1e-5)
+    assert tight.iterations > stopped.iterations

@@ -41,7 +41,7 @@ class ConicResult:
     objective, gap
         Primal objective J* and relative duality gap.
     status, iterations, seconds
-        Clarabel's status string, iteration count and solve time.
+        Clarabel's status string (or STALLED), iteration count and solve time.
     gap_tol
         The duality-gap tolerance of the accepted attempt.
     """
@@ -74,8 +74,33 @@ def _interleave(blocks: list[sp.csr_matrix], nq: int) -> sp.csr_matrix:
     return sp.vstack(blocks).tocsr()[perm]
 
 
-#: Clarabel statuses accepted as a solution.
-SOLVED = ("Solved", "AlmostSolved")
+#: A plain-tolerance solve is stopped as STALLED once its relative duality gap and both
+#: residuals are below STALL_FACTOR times its tolerance and the gap has not halved over the
+#: last STALL_ITERATIONS iterations. Clarabel otherwise creeps on with steps of 1e-3 ... 1e-1
+#: until it gives up and reports AlmostSolved (whose reduced tolerances, a gap of 5e-5 and
+#: residuals of 1e-4, are looser than this): at n = 2, Bi = 0.25, delta = 0.157 (40^2) the
+#: gap reached 3e-7 at iteration 17 and 1.1e-7 at iteration 96; stopped at 21, Fx moved by
+#: 7e-7. In the sixth default table 441 of the 1,639 plain-tolerance points at n = 1/2 and 2
+#: averaged more than 35 iterations per solve (836 s of its 4,568 s). The window's tight
+#: solves (``gap_tol``) are never stopped early: there Fx still drifts after the gap stalls.
+STALL_FACTOR = 100.0
+STALL_ITERATIONS = 4
+STALLED = "Stalled"
+#: Statuses accepted as a solution (Clarabel's, and STALLED).
+SOLVED = ("Solved", "AlmostSolved", STALLED)
+
+
+def _stall_callback(limit: float):
+    """Clarabel termination callback: True once the iterate has stalled below ``limit``."""
+    gaps: list[float] = []
+
+    def stalled(info) -> bool:
+        gaps.append(info.gap_rel)
+        return bool(len(gaps) > STALL_ITERATIONS and gaps[-1] <= limit
+                    and max(info.res_primal, info.res_dual) <= limit
+                    and gaps[-1] > 0.5 * gaps[-1 - STALL_ITERATIONS])
+
+    return stalled
 
 
 def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, float],
@@ -165,9 +190,14 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
         settings.tol_feas = feas
         settings.max_threads = 1
         settings.iterative_refinement_enable = refine
-        sol = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings).solve()
+        solver = clarabel.DefaultSolver(sp.triu(P).tocsc(), q, A, b, cones, settings)
+        if gap_tol is None:
+            solver.set_termination_callback(_stall_callback(STALL_FACTOR * gap))
+        sol = solver.solve()
         iterations, seconds = iterations + sol.iterations, seconds + sol.solve_time
-        if str(sol.status) in SOLVED:
+        status = STALLED if sol.status == clarabel.SolverStatus.CallbackTerminated else str(
+            sol.status)
+        if status in SOLVED:
             break
     x = np.asarray(sol.x)
     z = np.asarray(sol.z)
@@ -178,6 +208,6 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     return ConicResult(
         y=x[:ny], gammadot=np.linalg.norm(gvec, axis=1), tau=np.linalg.norm(zm[:, 1:], axis=1) / a,
         F=F, objective=obj, gap=abs(obj - dobj) / max(abs(obj), 1e-300),
-        status=str(sol.status), iterations=int(iterations), seconds=float(seconds),
+        status=status, iterations=int(iterations), seconds=float(seconds),
         gap_tol=float(gap),
     )
