@@ -315,3 +315,15 @@ def test_stalled_solve_matches_a_tight_one() -> None:
     assert stopped.gap <= conic_program.STALL_FACTOR * 1e-8
     assert stopped.F == pytest.approx(tight.F, rel=1e-5)
     assert tight.iterations > stopped.iterations
+
+
+def test_axial_force_near_perpendicular_motion_agrees_with_alg2() -> None:
+    """n = 1, Bi = 32, delta = 1.418: the small axial flow shears across the wall layer (A9),
+    so Fz needs that layer resolved. With a wall fraction of 0.15 the default preset's Fz
+    was 4.1 % off ALG2 (whose coarse and default presets agree to 0.1 % here); now < 1.5 %."""
+    n, Bi, delta = 1.0, 32.0, 1.4184856238176857
+    sol = _solve(n, Bi, delta, resolution="default")
+    ref = solve_cylinder(n, Bi, delta, method="alg2", resolution="coarse")
+    assert sol.converged and ref.converged
+    assert sol.Fz == pytest.approx(ref.Fz, rel=1.5e-2)
+    assert sol.Fx == pytest.approx(ref.Fx, rel=2e-3)

@@ -40,8 +40,14 @@ from vpswim.cylinder.solution import CylinderSolution
 
 log = logging.getLogger(__name__)
 
-#: Fraction of the radial cells inside the wall layer (A9) when the grid is clustered.
-WALL_FRACTION = 0.15
+#: Fraction of the radial cells inside a thin wall layer (A9) when the grid is clustered;
+#: it falls linearly with the layer's thickness ell to half of this where ell fills the
+#: unit gap (low Bi: no boundary layer), :func:`wall_fraction`. Near delta = pi/2 the small
+#: axial flow shears almost only across this layer, so Fz needs it resolved: with 0.15
+#: everywhere (until session 5) the default preset's Fz was off by up to 13.6 % (n = 1/2,
+#: Bi = 32, delta = 1.42; n = 1, Bi = 32: 4.1 %) against ALG2, whose own default and paper
+#: presets agree to 0.03 % there (benchmarks in docs/validation.md, session 5).
+WALL_FRACTION = 0.3
 #: Quadrature rule of :mod:`vpswim.cylinder.conic_discrete` (half the cones of "quarter",
 #: forces within 0.02% of it at 48 and 96 cells).
 QUADRATURE = "diagonal"
@@ -75,8 +81,9 @@ PRESETS: dict[str, dict] = {
               "richardson": True},
 }
 #: The probe that locates the outer yield radius (the same for every preset, so
-#: that the presets are refinements of one grid).
-PROBE = {"nr": 16, "ntheta": 16, "wall": WALL_FRACTION, "quadrature": QUADRATURE}
+#: that the presets are refinements of one grid; half the wall fraction, 0.15 at large
+#: Bi as before session 5, keeps its cells out where the yield surface is).
+PROBE = {"nr": 16, "ntheta": 16, "wall": WALL_FRACTION / 2, "quadrature": QUADRATURE}
 #: Outer radius relative to the outer yield radius: R - 1 = MARGIN (r_y - 1).
 MARGIN = 1.5
 #: Smallest outer radius of the probe (the weakly yielded zone reaches r ~ 2.3).
@@ -164,10 +171,17 @@ def wall_layer(n: float, Bi: float) -> float:
     return min(1.0, xi_p * Bi ** (-1.0 / (n + 1.0)))
 
 
+def wall_fraction(thin: float, ell: float) -> float:
+    """Share of the radial cells inside a wall layer of thickness ell <= 1: ``thin`` for a
+    thin layer, falling linearly to thin / 2 at ell = 1."""
+    return thin * (1.0 - 0.5 * ell)
+
+
 def discretise(n: float, Bi: float, R: float, spec: dict, U: tuple[float, float]
                 ) -> Discretisation:
     """The grid's discretisation, restricted to psi (w) alone for U = (1, 0) ((0, 1))."""
-    slope = math.log1p(wall_layer(n, Bi)) / spec["wall"]
+    ell = wall_layer(n, Bi)
+    slope = math.log1p(ell) / wall_fraction(spec["wall"], ell)
     disc = build(radii(spec["nr"], R, slope), np.linspace(0.0, np.pi, spec["ntheta"] + 1),
                  spec["quadrature"])
     if U[1] == 0.0:
@@ -420,7 +434,8 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         method="conic", r=disc.r, theta=disc.theta, u=fields["u"], v=fields["v"],
         w=fields["w"], gammadot=gammadot, tau=_nodal(disc, res.tau),
         r_yield=yield_surface.resample(disc.theta, r_y),
-        grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "wall_fraction": spec["wall"], "R": R,
+        grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "R": R,
+              "wall_fraction": wall_fraction(spec["wall"], wall_layer(n, Bi)),
               "h_wall": float(disc.r[1] - disc.r[0]),
               "quadrature": spec["quadrature"], "clarabel_tol": list(tols),
               "clarabel_gap_tol": [lv.res.gap_tol for lv in (fine, *coarse)], **grid_extra},
