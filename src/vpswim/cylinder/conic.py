@@ -229,7 +229,7 @@ def dissipation(disc: Discretisation, res: ConicResult, n: float, Bi: float) -> 
 
 
 def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
-         tols: tuple[float, float | None]) -> _Level:
+         tols: tuple[float, float | None, bool | None]) -> _Level:
     disc = discretise(n, Bi, R, spec, U)
     res = solve_program(disc, n, Bi, U, *tols)
     log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
@@ -237,7 +237,7 @@ def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
 
 
 def _inside(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
-            tols: tuple[float, float | None], levels: list[_Level]) -> _Level:
+            tols: tuple[float, float | None, bool | None], levels: list[_Level]) -> _Level:
     """Solve on radius R, growing R - 1 GROW-fold while the yielded zone reaches R.
 
     At most MAX_GROW solves, each appended to ``levels``; returns the last.
@@ -291,6 +291,7 @@ def solve(
     resolution: str | int = "default",
     tol: float | None = None,
     warm_start: CylinderSolution | None = None,
+    refine: bool | None = None,
 ) -> CylinderSolution:
     """Flow and drag at (n, Bi, delta) for 0 <= delta <= pi/2 (App. A.1).
 
@@ -308,6 +309,12 @@ def solve(
     warm_start
         A solution at a neighbouring point: its outer yield radius sets R and the
         probe solve is skipped.
+    refine
+        Iterative refinement of Clarabel's KKT solves (None: the rule of
+        :func:`conic_program.solve_program`). A solution whose energy gap exceeds GAP_TOL
+        is re-solved with refinement on and ``tol`` ten times tighter: at n = 2,
+        Bi = 8192, delta = 0.2 (96^2) Clarabel ends AlmostSolved with the energy gap at
+        6.2e-4 for every tolerance from 1e-8 to 1e-10, and at 1.3e-4 with refinement.
 
     Returns
     -------
@@ -332,9 +339,9 @@ def solve(
         Fx, D = warm_start.Fx, warm_start.D
     else:
         R = max(R_PROBE_MIN, 1.0 + 2.0 * (axial.plug_radius(n, Bi) - 1.0))
-        probe = _inside(n, Bi, U, R, PROBE, (tol, None), levels)
+        probe = _inside(n, Bi, U, R, PROBE, (tol, None, refine), levels)
         R, Fx, D = _outer_radius(probe.r_y), float(probe.res.F[0]), probe.D
-    tols = (tol, _gap_tol(U, Fx, D))
+    tols = (tol, _gap_tol(U, Fx, D), refine)
     floor = R_EDGE if delta > 0.0 and float(window_coordinate(delta, n, Bi)) > S_EDGE else 1.0
     R = max(R, floor)
     fine = _inside(n, Bi, U, R, spec, tols, levels)
@@ -352,8 +359,10 @@ def solve(
     sol.iterations = sum(lv.res.iterations for lv in levels)
     sol.grid["solves"] = len(levels)
     if sol.energy_gap > GAP_TOL and tol > MIN_TOL:
-        log.info("conic: energy gap %.1e at tol %.0e, re-solving tighter", sol.energy_gap, tol)
-        again = solve(n, Bi, delta, resolution=resolution, tol=tol / 10.0, warm_start=warm_start)
+        log.info("conic: energy gap %.1e at tol %.0e, re-solving tighter with refinement",
+                 sol.energy_gap, tol)
+        again = solve(n, Bi, delta, resolution=resolution, tol=tol / 10.0, warm_start=warm_start,
+                      refine=True)
         again.iterations += sol.iterations
         again.grid["solves"] += sol.grid["solves"]
         sol = again
@@ -382,7 +391,8 @@ def richardson(f: np.ndarray) -> tuple[float, float, float]:
 
 
 def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _Level,
-              coarse: list[_Level], R: float, spec: dict, tols: tuple[float, float | None]
+              coarse: list[_Level], R: float, spec: dict,
+              tols: tuple[float, float | None, bool | None]
               ) -> CylinderSolution:
     """Assemble the solution; with ``coarse`` (the same R, 1/2 and 1/4 of the cells)
     Fx and Fz are Richardson-extrapolated where their levels are monotone, and each
