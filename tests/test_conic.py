@@ -327,3 +327,22 @@ def test_axial_force_near_perpendicular_motion_agrees_with_alg2() -> None:
     assert sol.converged and ref.converged
     assert sol.Fz == pytest.approx(ref.Fz, rel=1.5e-2)
     assert sol.Fx == pytest.approx(ref.Fx, rel=2e-3)
+
+
+def test_yield_surface_past_the_last_node_counts_as_reaching_R() -> None:
+    """r_y is clipped to R where the yield surface extrapolates past the last node: that
+    zone reaches R (NaN: the last node itself is yielded), and only r_y < R is inside."""
+    disc = SimpleNamespace(r=np.array([1.0, 2.0, 3.0]))
+    level = conic._Level(disc=disc, res=None, r_y=np.array([2.5, 2.9]), D=1.0)
+    assert level.inside
+    for r_y in ([2.5, 3.0], [2.5, np.nan]):
+        assert not conic._Level(disc=disc, res=None, r_y=np.array(r_y), D=1.0).inside
+
+
+def test_far_yield_surface_stays_inside_the_domain() -> None:
+    """n = 1/2, Bi = 2^-10, delta = 2.98e-4: the seventh default table certified this point
+    with its yield surface clipped at R = 1479 (validation's consistency.domain); R must grow
+    past it."""
+    sol = _solve(0.5, 2.0**-10, 0.0002977241047204442, resolution="default")
+    assert sol.converged, sol.reason
+    assert np.nanmax(sol.r_yield) < sol.grid["R"]

@@ -221,6 +221,12 @@ class _Level:
     r_y: np.ndarray
     D: float
 
+    @property
+    def inside(self) -> bool:
+        """The yielded zone ends short of R: r_y < R on every ray (r_y is NaN where the
+        last node is yielded and R where the yield surface extrapolates past it)."""
+        return bool(np.all(self.r_y < self.disc.r[-1]))
+
 
 def dissipation(disc: Discretisation, res: ConicResult, n: float, Bi: float) -> float:
     """D = sum_q a_q (gdot^(n+1) + Bi gdot) of a solve (the dissipation of (A6))."""
@@ -246,7 +252,7 @@ def _inside(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
         if attempt:
             R = 1.0 + GROW * (R - 1.0)
         levels.append(_run(n, Bi, U, R, spec, tols))
-        if np.isfinite(levels[-1].r_y).all():
+        if levels[-1].inside:
             break
     return levels[-1]
 
@@ -426,7 +432,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     gammadot[gammadot < 0.0] = 0.0
     statuses = [lv.res.status for lv in (fine, *coarse)]
     solved = all(st in SOLVED for st in statuses)
-    inside = bool(np.isfinite(r_y).all())
+    inside = fine.inside
     gap_ok = energy_gap <= GAP_TOL
     residual = max(lv.res.gap for lv in (fine, *coarse))
     converged = solved and inside and gap_ok
