@@ -275,7 +275,7 @@ def settings(resolution: str | int) -> dict:
             "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL,
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
                     MIN_TOL],
-            "gap_tol": GAP_TOL,
+            "gap_tol": [GAP_TOL, "retry refined"], "inside": "r_y < R",
             "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE, "monotone only",
                                  "D from F"]}
 
