@@ -1,0 +1,80 @@
+"""F_z near delta = pi/2 against ALG2: how well conic's grid resolves the wall layer.
+
+Near delta = pi/2 the axial velocity cos(delta) is small and shears almost only across
+the viscous wall layer (A9), so F_z is a sensitive test of the radial grid there (F_x is
+not). For every n of the config, Bi = 2^k for k in ``--log2-bi`` and every second delta of
+the config's grid in (``--min-delta``, pi/2), it solves ALG2 ``default`` (the reference:
+its default and paper presets agree to 0.03 % at n = 1/2, Bi = 32, delta = 1.42) and conic
+``default`` with each thin-layer wall fraction of ``--walls`` (``conic.WALL_FRACTION`` is
+the default's), and prints |dFz|/|Fz|, |dFx|/|Fx|, conic's own F_z error estimate and the
+CPU seconds; then, per wall fraction, the median and largest errors and the count above
+``--goal``::
+
+    python benchmarks/axial_near_perpendicular.py --walls 0.3,0.45
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+
+import numpy as np
+import yaml
+
+from vpswim.cylinder import conic, solve_cylinder
+from vpswim.workflow_config import check_config, delta_values
+
+
+def timed(n: float, Bi: float, delta: float, method: str, resolution: str):
+    """A solve and its CPU seconds."""
+    t0 = time.process_time()
+    sol = solve_cylinder(n, Bi, delta, method=method, resolution=resolution)
+    return sol, time.process_time() - t0
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--config", default="config.yaml")
+    p.add_argument("--n", default="", help="comma-separated n (default: the config's grid.n)")
+    p.add_argument("--log2-bi", default="-4,-1,2,5")
+    p.add_argument("--min-delta", type=float, default=0.9)
+    p.add_argument("--walls", default=str(conic.WALL_FRACTION))
+    p.add_argument("--goal", type=float, default=3e-3)
+    args = p.parse_args(argv)
+    with open(args.config) as fh:
+        config = check_config(yaml.safe_load(fh))
+    ns = [float(v) for v in args.n.split(",")] if args.n else config["grid"]["n"]
+    deltas = [d for d in delta_values(config["grid"]["delta"])
+              if args.min_delta < d < 0.5 * math.pi][::2]
+    walls = [float(w) for w in args.walls.split(",")]
+    for w in walls:
+        conic.PRESETS[f"wall{w:g}"] = {**conic.PRESETS["default"], "wall": w}
+    print(f"{'n':>4} {'Bi':>8} {'delta':>6} | ALG2 Fz       cpu | "
+          + " | ".join(f"wall {w:g}: dFz % dFx % est % cpu" for w in walls), flush=True)
+    errs: dict[float, list[tuple[float, float]]] = {w: [] for w in walls}
+    for n in ns:
+        for Bi in (2.0 ** int(k) for k in args.log2_bi.split(",")):
+            for delta in deltas:
+                ref, cpu = timed(n, Bi, delta, "alg2", "default")
+                if not ref.converged:
+                    print(f"{n:4g} {Bi:8.4g} {delta:6.3f} | ALG2 unconverged, skipped", flush=True)
+                    continue
+                row = f"{n:4g} {Bi:8.4g} {delta:6.3f} | {ref.Fz:11.6g} {cpu:5.1f} |"
+                for w in walls:
+                    sol, cpu = timed(n, Bi, delta, "conic", f"wall{w:g}")
+                    ez, ex = abs(sol.Fz / ref.Fz - 1.0), abs(sol.Fx / ref.Fx - 1.0)
+                    errs[w].append((ez, ex))
+                    est = abs(sol.Fz_error / sol.Fz)
+                    row += f" {ez * 100:9.3f} {ex * 100:5.3f} {est * 100:5.2f} {cpu:4.1f} |"
+                print(row, flush=True)
+    for w in walls:
+        e = np.array(errs[w])
+        print(f"wall {w:g}: {len(e)} points; Fz median {np.median(e[:, 0]):.3%}, max "
+              f"{e[:, 0].max():.3%}, above goal {(e[:, 0] > args.goal).sum()}; Fx median "
+              f"{np.median(e[:, 1]):.3%}, max {e[:, 1].max():.3%}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
