@@ -18,7 +18,7 @@ same for every preset, so grids of one case at different resolutions share one m
 Richardson-extrapolate F from three of them (and D through D = -F.U).
 The radial grid is uniform in log r with tanh clustering at the wall so that
 the viscous wall layer of thickness Bi^(-1/(n+1)) (A9) holds a fraction
-WALL_FRACTION of the radial cells.
+:func:`wall_fraction` of the radial cells.
 """
 
 from __future__ import annotations

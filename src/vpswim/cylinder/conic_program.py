@@ -16,6 +16,7 @@ theorem dJ*/dU_k = -z . db/dU_k, so F_k = z . db/dU_k (A6).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import clarabel
@@ -90,11 +91,11 @@ STALLED = "Stalled"
 SOLVED = ("Solved", "AlmostSolved", STALLED)
 
 
-def _stall_callback(limit: float):
+def _stall_callback(limit: float) -> Callable[[clarabel.DefaultInfo], bool]:
     """Clarabel termination callback: True once the iterate has stalled below ``limit``."""
     gaps: list[float] = []
 
-    def stalled(info) -> bool:
+    def stalled(info: clarabel.DefaultInfo) -> bool:
         gaps.append(info.gap_rel)
         return bool(len(gaps) > STALL_ITERATIONS and gaps[-1] <= limit
                     and max(info.res_primal, info.res_dual) <= limit
