@@ -60,19 +60,19 @@ RICHARDSON_ORDER = 1.5
 ORDER_RANGE = (1.5, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson`` adds
 #: solves with 1/2 and 1/4 of the cells on the same R and extrapolates F (and D with it).
-#: Measured force errors against a converged reference (Richardson from 192^2, 96^2,
-#: 48^2) on the issue-3 case set (n = 1, delta = pi/2, Bi = 10..4096; Bi = 100 at
-#: delta = 0.05 and 1e-3; Bi = 1000 at delta = 1e-3; n = 1/2, 2 at Bi = 10):
+#: Measured force errors on the issue-3 case set (n = 1, delta = pi/2, Bi = 10..4096;
+#: Bi = 100 at delta = 0.05 and 1e-3; Bi = 1000 at delta = 1e-3; n = 1/2, 2 at Bi = 10):
 #:
-#: * ``coarse`` (24^2, plain): 0.12-3.2 % (worst: delta = 1e-3, Bi = 100), 0.1-0.6 s;
-#: * ``default`` (40^2 extrapolated from 40^2, 20^2, 10^2): <= 0.13 % against ``paper``
-#:   on this set (48^2 extrapolated, the default before: <= 0.12 %, and <= 0.16 % against
-#:   the reference) at 0.58 of the CPU time of 48^2, 0.6-2.8 s; docs/validation.md has it
-#:   on a sample of the table's range (``benchmarks/preset_accuracy.py``);
-#: * ``paper`` (96^2 extrapolated): <= 0.08 %, 5-10 s (n = 1).
-#:
-#: (CPU seconds per solve on a shared, loaded 2-core machine; the reference's own
-#: uncertainty, its last Richardson correction, is 0.01-0.1 %.)
+#: * ``default`` (40^2 extrapolated from 40^2, 20^2, 10^2): <= 0.064 % against ``paper``
+#:   (``python benchmarks/cylinder.py --methods conic``, session 5; <= 0.13 % with the
+#:   wall fraction of 0.15 before it), 0.15-2.8 s; docs/validation.md has it on samples
+#:   of the table's range (``benchmarks/preset_accuracy.py``, against ``paper``:
+#:   F_x median 0.11 %; ``benchmarks/axial_near_perpendicular.py``, F_z near pi/2
+#:   against ALG2: median 0.18 %, max 2.6 %);
+#: * measured with the wall fraction of 0.15, against a converged reference (Richardson
+#:   from 192^2, 96^2, 48^2; its own uncertainty 0.01-0.1 %): ``coarse`` (24^2, plain)
+#:   0.12-3.2 % (worst: delta = 1e-3, Bi = 100), 0.1-0.6 s; ``paper`` (96^2
+#:   extrapolated) <= 0.08 %, 5-10 s (n = 1).
 PRESETS: dict[str, dict] = {
     "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION, "quadrature": QUADRATURE},
     "default": {"nr": 40, "ntheta": 40, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
