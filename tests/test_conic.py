@@ -77,6 +77,48 @@ def test_restricted_program_matches_the_full_one(n, U, motion) -> None:
         np.testing.assert_allclose(fb[key], fa[key], atol=1e-4)
 
 
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_fore_aft_half_grid_is_the_full_grid(n) -> None:
+    """At delta = pi/2 the half grid theta in [0, pi/2] (psi free on pi/2, u mirrored oddly,
+    weights doubled) has exactly the symmetric full grid's optimum, forces and fields under
+    the quarter rule, with half the unknowns."""
+    from vpswim.cylinder.conic_discrete import build, restrict, unfold
+    from vpswim.cylinder.conic_program import solve_program
+
+    Bi, U = 10.0, (1.0, 0.0)
+    r = conic.radii(16, 4.0, math.log1p(conic.wall_layer(n, Bi)) / conic.WALL_FRACTION)
+    full = restrict(build(r, np.linspace(0.0, np.pi, 17), "quarter"), "transverse")
+    half = build(r, np.linspace(0.0, 0.5 * np.pi, 9), "quarter", fore_aft=True)
+    assert half.G.shape[1] < 0.55 * full.G.shape[1]
+    a, b = (solve_program(d, n, Bi, U, 1e-9) for d in (full, half))
+    assert b.objective == pytest.approx(a.objective, rel=1e-7)
+    assert b.F == pytest.approx(a.F, rel=1e-7)
+    fa, fb = full.nodal_fields(a.y, U), half.nodal_fields(b.y, U)
+    for key, odd in (("u", True), ("v", False)):
+        theta, unfolded = unfold(half, fb[key], odd)
+        np.testing.assert_allclose(theta, full.theta, atol=1e-15)
+        np.testing.assert_allclose(unfolded, fa[key], atol=1e-6)
+    with pytest.raises(ValueError, match="pi/2"):
+        build(r, np.linspace(0.0, np.pi, 9), "quarter", fore_aft=True)
+    with pytest.raises(ValueError, match="restricted"):
+        restrict(half, "transverse")
+
+
+def test_transverse_solution_is_fore_aft_symmetric_on_the_full_circle() -> None:
+    """A delta = pi/2 solve reports its fields and yield surface on theta in [0, pi]: u odd,
+    v, gammadot and r_y even about pi/2, the wall data held on the whole circle."""
+    sol = _solve(1.0, 10.0, 0.5 * math.pi)
+    assert sol.converged, sol.reason
+    assert sol.grid["fore_aft"] and sol.grid["quadrature"] == conic.FORE_AFT_QUADRATURE
+    assert sol.theta[0] == 0.0 and sol.theta[-1] == pytest.approx(math.pi)
+    np.testing.assert_allclose(sol.u, -sol.u[:, ::-1], atol=1e-12)
+    for field in (sol.v, sol.gammadot, sol.tau):
+        np.testing.assert_allclose(field, field[:, ::-1], atol=1e-12)
+    np.testing.assert_allclose(sol.r_yield, sol.r_yield[::-1], rtol=1e-12)
+    assert np.allclose(sol.v[0], -np.sin(sol.theta))
+    assert sol.u.shape == (sol.r.size, sol.theta.size)
+
+
 def test_deep_window_converges_to_the_linear_law() -> None:
     """n = 1/2, Bi = 4096, delta = 2e-7 (s = alpha_n Bi^(2/(n+1)) delta = 0.17): tan delta_f =
     Fx/Fz tends to s/2 ((A16), figure 8) monotonically under refinement. Fx carries 1e-8 of
@@ -315,6 +357,23 @@ def test_stalled_solve_matches_a_tight_one() -> None:
     assert stopped.gap <= conic_program.STALL_FACTOR * 1e-8
     assert stopped.F == pytest.approx(tight.F, rel=1e-5)
     assert tight.iterations > stopped.iterations
+
+
+def test_stalled_tight_quadratic_solve_matches_the_crept_one(monkeypatch) -> None:
+    """n = 1, Bi = 1000, delta = 1e-3 (24^2, R = 3.318), gap driven to 1e-13: Clarabel reaches
+    ~1e-10 in ~20 iterations, then creeps (78 in all); stopped once stalled below
+    TIGHT_STALL_GAP, its forces agree with the crept solve's to 1e-6."""
+    n, Bi, delta = 1.0, 1000.0, 1e-3
+    U = (math.sin(delta), math.cos(delta))
+    disc = conic.discretise(n, Bi, 3.318, conic._spec(24), U)
+    stopped = conic_program.solve_program(disc, n, Bi, U, 1e-8, gap_tol=1e-13)
+    limit = conic_program.TIGHT_STALL_GAP[n]
+    monkeypatch.setattr(conic_program, "TIGHT_STALL_GAP", {})
+    crept = conic_program.solve_program(disc, n, Bi, U, 1e-8, gap_tol=1e-13)
+    assert stopped.status == conic_program.STALLED and stopped.iterations < 40
+    assert crept.status != conic_program.STALLED and crept.iterations > 50
+    assert stopped.gap <= limit
+    assert stopped.F == pytest.approx(crept.F, rel=1e-6)
 
 
 def test_axial_force_near_perpendicular_motion_agrees_with_alg2() -> None:

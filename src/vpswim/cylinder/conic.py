@@ -34,7 +34,7 @@ from scipy import optimize
 from vpswim._checks import require_choice, require_range
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import axial, yield_surface
-from vpswim.cylinder.conic_discrete import Discretisation, build, restrict
+from vpswim.cylinder.conic_discrete import Discretisation, build, restrict, unfold
 from vpswim.cylinder.conic_program import SOLVED, ConicResult, solve_program
 from vpswim.cylinder.solution import CylinderSolution
 
@@ -51,6 +51,13 @@ WALL_FRACTION = 0.3
 #: Quadrature rule of :mod:`vpswim.cylinder.conic_discrete` (half the cones of "quarter",
 #: forces within 0.02% of it at 48 and 96 cells).
 QUADRATURE = "diagonal"
+#: The rule of the fore-aft half grid at delta = pi/2 (conic_discrete.build): there the
+#: quarter rule is exactly the full grid's (1e-9 in F), with the cones of the full diagonal
+#: rule and half its unknowns. The diagonal rule owes its accuracy to the mirror image of
+#: its diagonals across theta = pi/2: on the half grid alone it was 0.75 % (n = 1,
+#: Bi = 100), 0.84 % (n = 1/2, Bi = 10) and 0.3 % (n = 2) off the full grid at 40^2, and
+#: alternating diagonals made it worse (2-23 %).
+FORE_AFT_QUADRATURE = "quarter"
 #: Richardson extrapolation: the order is observed per quantity from three nested
 #: grids (N, N/2, N/4) and clipped to ORDER_RANGE (measured on finer grids: Fx 1.4-1.8,
 #: Fz 2-2.8, n = 1/2 at low Bi ~1; an N/4 grid is too coarse to be trusted below
@@ -179,13 +186,19 @@ def wall_fraction(thin: float, ell: float) -> float:
 
 def discretise(n: float, Bi: float, R: float, spec: dict, U: tuple[float, float]
                 ) -> Discretisation:
-    """The grid's discretisation, restricted to psi (w) alone for U = (1, 0) ((0, 1))."""
+    """The grid's discretisation, restricted to psi (w) alone for U = (1, 0) ((0, 1)).
+
+    For U = (1, 0) the grid is the fore-aft half theta in [0, pi/2] with the same spacing
+    (ntheta / 2 cells, rounded up; :mod:`~vpswim.cylinder.conic_discrete`) and the
+    FORE_AFT_QUADRATURE rule.
+    """
     ell = wall_layer(n, Bi)
-    slope = math.log1p(ell) / wall_fraction(spec["wall"], ell)
-    disc = build(radii(spec["nr"], R, slope), np.linspace(0.0, np.pi, spec["ntheta"] + 1),
-                 spec["quadrature"])
+    r = radii(spec["nr"], R, math.log1p(ell) / wall_fraction(spec["wall"], ell))
     if U[1] == 0.0:
-        return restrict(disc, "transverse")
+        half = -(-spec["ntheta"] // 2)
+        return build(r, np.linspace(0.0, 0.5 * np.pi, half + 1), FORE_AFT_QUADRATURE,
+                     fore_aft=True)
+    disc = build(r, np.linspace(0.0, np.pi, spec["ntheta"] + 1), spec["quadrature"])
     if U[0] == 0.0:
         return restrict(disc, "axial")
     return disc
@@ -276,6 +289,7 @@ def settings(resolution: str | int) -> dict:
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
                     MIN_TOL],
             "gap_tol": [GAP_TOL, "retry refined"], "inside": "r_y < R",
+            "fore_aft": ["delta = pi/2 on theta in [0, pi/2]", FORE_AFT_QUADRATURE],
             "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE, "monotone only",
                                  "D from F"]}
 
@@ -428,8 +442,8 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     energy_gap = abs(fine.D + float(np.dot(res.F, U))) / fine.D
     gd_q = np.where(_yielded(res, Bi), res.gammadot, 0.0)
     fields = disc.nodal_fields(res.y, U)
-    gammadot = _nodal(disc, gd_q)
-    gammadot[gammadot < 0.0] = 0.0
+    theta, u = unfold(disc, fields["u"], odd=True)
+    gammadot = unfold(disc, np.maximum(_nodal(disc, gd_q), 0.0))[1]
     statuses = [lv.res.status for lv in (fine, *coarse)]
     solved = all(st in SOLVED for st in statuses)
     inside = fine.inside
@@ -447,13 +461,16 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     return CylinderSolution(
         n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=residual,
         iterations=res.iterations, seconds=0.0, converged=converged, reason=reason,
-        method="conic", r=disc.r, theta=disc.theta, u=fields["u"], v=fields["v"],
-        w=fields["w"], gammadot=gammadot, tau=_nodal(disc, res.tau),
-        r_yield=yield_surface.resample(disc.theta, r_y),
+        method="conic", r=disc.r, theta=theta, u=u, v=unfold(disc, fields["v"])[1],
+        w=unfold(disc, fields["w"])[1], gammadot=gammadot,
+        tau=unfold(disc, _nodal(disc, res.tau))[1],
+        r_yield=yield_surface.resample(theta, unfold(disc, r_y)[1]),
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "R": R,
               "wall_fraction": wall_fraction(spec["wall"], wall_layer(n, Bi)),
               "h_wall": float(disc.r[1] - disc.r[0]),
-              "quadrature": spec["quadrature"], "clarabel_tol": list(tols),
+              "quadrature": FORE_AFT_QUADRATURE if disc.fore_aft else spec["quadrature"],
+              "fore_aft": disc.fore_aft,
+              "clarabel_tol": list(tols),
               "clarabel_gap_tol": [lv.res.gap_tol for lv in (fine, *coarse)], **grid_extra},
         Fx_error=grid_extra.get("Fx_error_estimate", math.nan),
         Fz_error=grid_extra.get("Fz_error_estimate", math.nan),

@@ -18,6 +18,13 @@ J = int [gdot^(n+1)/(n+1) + Bi gdot] dA with gdot^2 = g_rr^2 + g_rtheta^2 +
 g_rz^2 + g_thetaz^2, its weight being the quarter's area (doubled for the mirror
 half theta in [-pi, 0]). The boundary data (A.1) enter linearly in the wall
 velocity U = (sin delta, cos delta).
+
+Purely transverse motion (delta = pi/2) has a second mirror plane, x = 0: reflecting
+x -> -x and reversing the flow maps the problem onto itself, and its minimiser is unique,
+so psi is even and u odd about theta = pi/2. A ``fore_aft`` grid covers
+theta in [0, pi/2] only, with psi free on theta = pi/2 (the natural condition
+psi_theta = 0 of the minimum principle), u mirrored oddly across it and every weight
+doubled again: the same discrete J* with half the unknowns.
 """
 
 from __future__ import annotations
@@ -61,6 +68,9 @@ class Discretisation:
         Numbers of unknown psi (interior nodes) and w (nodes with 0 < i < N).
     unknowns
         Indices into (psi, w) of the columns of G (None: all; see :func:`restrict`).
+    fore_aft
+        The grid covers theta in [0, pi/2] of a fore-aft symmetric transverse flow
+        (module doc); :func:`unfold` extends its fields to [0, pi].
     """
 
     r: np.ndarray
@@ -72,6 +82,7 @@ class Discretisation:
     n_psi: int
     n_w: int
     unknowns: np.ndarray | None = None
+    fore_aft: bool = False
 
     @property
     def n_strain(self) -> int:
@@ -85,10 +96,11 @@ class Discretisation:
             full = np.zeros(self.n_psi + self.n_w)
             full[self.unknowns] = x
             x = full
-        psi, w = _full_psi_w(x, self.n_psi, U, N, M, self.theta)
+        psi, w = _full_psi_w(x, U, N, M, self.theta, self.fore_aft)
         dth = np.diff(self.theta)
         u_edge = np.diff(psi, axis=1) / (self.r[:, None] * dth[None, :])
-        u_ext = np.concatenate([u_edge[:, :1], u_edge, u_edge[:, -1:]], axis=1)
+        last = -u_edge[:, -1:] if self.fore_aft else u_edge[:, -1:]
+        u_ext = np.concatenate([u_edge[:, :1], u_edge, last], axis=1)
         u = 0.5 * (u_ext[:, 1:] + u_ext[:, :-1])
         v = np.empty_like(psi)
         v[0] = -U[0] * np.sin(self.theta)
@@ -106,6 +118,8 @@ def restrict(disc: Discretisation, motion: str) -> Discretisation:
     dJ*/dU, a cone of three components in place of five. ``motion`` is "transverse"
     or "axial".
     """
+    if disc.unknowns is not None:
+        raise ValueError("the discretisation is restricted already")
     comps, cols = (((0, 1), np.arange(disc.n_psi)) if motion == "transverse"
                    else ((2, 3), disc.n_psi + np.arange(disc.n_w)))
     nq = disc.weight.size
@@ -113,25 +127,44 @@ def restrict(disc: Discretisation, motion: str) -> Discretisation:
     return replace(disc, G=disc.G[rows][:, cols].tocsr(), C=disc.C[rows], unknowns=cols)
 
 
+def unfold(disc: Discretisation, field: np.ndarray, odd: bool = False
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """(theta, field) on [0, pi]: a ``fore_aft`` grid's nodal field (last axis theta)
+    mirrored about pi/2, even or ``odd``; any other grid's unchanged."""
+    if not disc.fore_aft:
+        return disc.theta, field
+    mirror = field[..., -2::-1]
+    return (np.concatenate([disc.theta, np.pi - disc.theta[-2::-1]]),
+            np.concatenate([field, -mirror if odd else mirror], axis=-1))
+
+
+def _psi_nodes(idx: np.ndarray, fore_aft: bool) -> np.ndarray:
+    """Flat indices of the unknown psi: interior nodes, and theta = pi/2 if ``fore_aft``."""
+    return (idx[1:-1, 1:] if fore_aft else idx[1:-1, 1:-1]).ravel()
+
+
 def _full_psi_w(
-    x: np.ndarray, n_psi: int, U: tuple[float, float], N: int, M: int, theta: np.ndarray
+    x: np.ndarray, U: tuple[float, float], N: int, M: int, theta: np.ndarray, fore_aft: bool
 ) -> tuple[np.ndarray, np.ndarray]:
     """Nodal psi and w including the boundary values (A.1)."""
+    idx = np.arange((N + 1) * (M + 1)).reshape(N + 1, M + 1)
+    ip = _psi_nodes(idx, fore_aft)
     psi = np.zeros((N + 1, M + 1))
     psi[0] = U[0] * np.sin(theta)
-    psi[1:-1, 1:-1] = x[:n_psi].reshape(N - 1, M - 1)
+    psi.flat[ip] = x[:ip.size]
     w = np.zeros((N + 1, M + 1))
     w[0] = U[1]
-    w[1:-1] = x[n_psi:].reshape(N - 1, M + 1)
+    w[1:-1] = x[ip.size:].reshape(N - 1, M + 1)
     return psi, w
 
 
-def _node_maps(N: int, M: int) -> tuple[sp.csr_matrix, sp.csr_matrix, np.ndarray]:
-    """Injections of the unknown psi (interior nodes) and w (0 < i < N) into nodal
+def _node_maps(N: int, M: int, fore_aft: bool
+               ) -> tuple[sp.csr_matrix, sp.csr_matrix, np.ndarray]:
+    """Injections of the unknown psi (:func:`_psi_nodes`) and w (0 < i < N) into nodal
     vectors, and the (N + 1, M + 1) array of flat node indices."""
     nn = (N + 1) * (M + 1)
     idx = np.arange(nn).reshape(N + 1, M + 1)
-    ip = idx[1:-1, 1:-1].ravel()
+    ip = _psi_nodes(idx, fore_aft)
     Spsi = sp.csr_matrix((np.ones(ip.size), (ip, np.arange(ip.size))), shape=(nn, ip.size))
     iw = idx[1:-1, :].ravel()
     Sw = sp.csr_matrix((np.ones(iw.size), (iw, np.arange(iw.size))), shape=(nn, iw.size))
@@ -149,21 +182,29 @@ def _diff(n_out: int, lo: np.ndarray, hi: np.ndarray, scale: np.ndarray, n_in: i
 
 
 def _g_rtheta(r: np.ndarray, h: np.ndarray, dth: np.ndarray, v_e: sp.csr_matrix,
-              u_e: sp.csr_matrix, off_vw: int) -> sp.csr_matrix:
-    """Rows of g_rtheta = v_r + (u_theta - v) / r at the nodes (zero rows at j = 0, M).
+              u_e: sp.csr_matrix, off_vw: int, fore_aft: bool) -> sp.csr_matrix:
+    """Rows of g_rtheta = v_r + (u_theta - v) / r at the nodes (zero rows at j = 0, and at
+    j = M unless ``fore_aft``).
 
     v_r and v at node i are the centred difference and the h-weighted mean of the
     radial edges i -/+ 1/2 (one-sided at the wall, where v = v_wall, and at R, where
-    v = 0); u_theta the centred difference of the azimuthal edges j -/+ 1/2.
+    v = 0); u_theta the centred difference of the azimuthal edges j -/+ 1/2 (at
+    theta = pi/2 of a ``fore_aft`` grid, edge M + 1/2 is the odd mirror of M - 1/2).
     """
     N, M = len(r) - 1, len(dth)
-    i, j = (g.ravel() for g in np.meshgrid(np.arange(N + 1), np.arange(1, M), indexing="ij"))
+    j_end = M + 1 if fore_aft else M
+    i, j = (g.ravel() for g in np.meshgrid(np.arange(N + 1), np.arange(1, j_end),
+                                           indexing="ij"))
     row = i * (M + 1) + j
     ri = r[i]
-    # u_theta / r: edges (i, j -/+ 1/2)
-    c = 2.0 / ((dth[j] + dth[j - 1]) * ri)
-    Ku = sp.csr_matrix((np.concatenate([c, -c]), (np.concatenate([row, row]),
-                                                   np.concatenate([i * M + j, i * M + j - 1]))),
+    # u_theta / r: edges (i, j -/+ 1/2); the mirror edge adds -c to edge (i, M - 1/2)
+    inner = j < M
+    dth_hi = np.where(inner, dth[np.minimum(j, M - 1)], dth[j - 1])
+    c = 2.0 / ((dth_hi + dth[j - 1]) * ri)
+    Ku = sp.csr_matrix((np.concatenate([c[inner], -c, -c[~inner]]),
+                        (np.concatenate([row[inner], row, row[~inner]]),
+                         np.concatenate([(i * M + j)[inner], i * M + j - 1,
+                                         (i * M + j - 1)[~inner]]))),
                        shape=((N + 1) * (M + 1), u_e.shape[0]))
     # v_r - v / r: radial edges (i - 1/2, j) below and (i + 1/2, j) above
     hl = np.where(i > 0, h[np.maximum(i - 1, 0)], 0.0)
@@ -186,16 +227,20 @@ def _g_rtheta(r: np.ndarray, h: np.ndarray, dth: np.ndarray, v_e: sp.csr_matrix,
     return (Kv @ v_e + Ku @ u_e + Kd).tocsr()
 
 
-def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter") -> Discretisation:
+def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter",
+          fore_aft: bool = False) -> Discretisation:
     """Assemble the strain-rate operators on the grid ``r`` x ``theta`` (see module doc).
 
-    ``quadrature`` is a key of :data:`CORNERS`.
+    ``quadrature`` is a key of :data:`CORNERS`. With ``fore_aft`` ``theta`` ends at pi/2
+    and the result is the transverse program (:func:`restrict`) of the symmetric flow.
     """
+    if fore_aft and not np.isclose(theta[-1], 0.5 * np.pi):
+        raise ValueError(f"a fore_aft grid ends at theta = pi/2, not {theta[-1]}")
     N, M = len(r) - 1, len(theta) - 1
     nn = (N + 1) * (M + 1)
     h = np.diff(r)
     dth = np.diff(theta)
-    Spsi, Sw, idx = _node_maps(N, M)
+    Spsi, Sw, idx = _node_maps(N, M, fore_aft)
     # Augmented node vector: [psi (nn), w (nn), v_wall (M + 1)]; v_wall = -Ux sin(theta).
     na = 2 * nn + (M + 1)
     off_w, off_vw = nn, 2 * nn
@@ -219,7 +264,7 @@ def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter") -> Disc
     # g_rtheta at nodes: v_r + (u_theta - v) / r; zero on theta = 0, pi by symmetry.
     # Node (i, j), 0 < j < M, is row i (M + 1) + j: a combination of rows of v_e and u_e
     # (and, at the wall, of the v_wall column).
-    g_rt = _g_rtheta(r, h, dth, v_e, u_e, off_vw)
+    g_rt = _g_rtheta(r, h, dth, v_e, u_e, off_vw, fore_aft)
 
     # w_r on radial edges and w_theta / r on azimuthal edges
     ii, jj = np.meshgrid(np.arange(N), np.arange(M + 1), indexing="ij")
@@ -244,7 +289,8 @@ def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter") -> Disc
     rmid = 0.5 * (r[:-1] + r[1:])
     r_lo = np.where(a == 0, r[ci], rmid[ci])
     r_hi = np.where(a == 0, rmid[ci], r[ci + 1])
-    weight = 2.0 * (2.0 / len(corners)) * dth[cj] * 0.5 * (r_hi**2 - r_lo**2)
+    mirrors = 4.0 if fore_aft else 2.0
+    weight = mirrors * (2.0 / len(corners)) * dth[cj] * 0.5 * (r_hi**2 - r_lo**2)
 
     # Split the augmented columns into unknowns and boundary data.
     lift = sp.vstack([sp.hstack([Spsi, sp.csr_matrix((nn, Sw.shape[1]))]),
@@ -257,5 +303,6 @@ def build(r: np.ndarray, theta: np.ndarray, quadrature: str = "quarter") -> Disc
     bz = np.zeros(na)
     bz[off_w + idx[0]] = 1.0
     C = np.column_stack([Gaug @ bx, Gaug @ bz])
-    return Discretisation(r=r, theta=theta, G=G, C=C, weight=weight, corner=idx[ni, nj],
-                          n_psi=Spsi.shape[1], n_w=Sw.shape[1])
+    disc = Discretisation(r=r, theta=theta, G=G, C=C, weight=weight, corner=idx[ni, nj],
+                          n_psi=Spsi.shape[1], n_w=Sw.shape[1], fore_aft=fore_aft)
+    return restrict(disc, "transverse") if fore_aft else disc
