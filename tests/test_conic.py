@@ -405,3 +405,24 @@ def test_far_yield_surface_stays_inside_the_domain() -> None:
     sol = _solve(0.5, 2.0**-10, 0.0002977241047204442, resolution="default")
     assert sol.converged, sol.reason
     assert np.nanmax(sol.r_yield) < sol.grid["R"]
+
+
+def test_window_edge_band_refines_the_radial_grid() -> None:
+    """n = 1, Bi = 724, delta = 6.72e-4 (s = 4.4, just past the window's edge): with 40 radial
+    cells the default grid yields a spurious outer zone and overestimates |Fx| by 4 % with an
+    error estimate of 0.6 %; with EDGE_RADIAL times the cells it is within its error estimate
+    of a plain 120 x 40 solve on the same R."""
+    from vpswim.asymptotics.cylinder import window_coordinate
+    from vpswim.cylinder.conic_program import solve_program
+
+    n, Bi, delta = 1.0, 724.0773439350247, 6.717628731734538e-4
+    s = float(window_coordinate(delta, n, Bi))
+    assert conic.S_EDGE < s < conic.EDGE_BAND * conic.S_EDGE
+    sol = _solve(n, Bi, delta, resolution="default")
+    assert sol.converged, sol.reason
+    assert sol.grid["nr"] == conic.EDGE_RADIAL * conic.PRESETS["default"]["nr"]
+    U = (math.sin(delta), math.cos(delta))
+    disc = conic.discretise(n, Bi, sol.grid["R"], conic._spec(40) | {"nr": 120}, U)
+    ref = solve_program(disc, n, Bi, U, conic.DEFAULT_TOL, conic.WINDOW_GAP_TOL)
+    assert abs(sol.Fx - ref.F[0]) < sol.Fx_error
+    assert np.nanmax(sol.r_yield) < 1.3

@@ -134,6 +134,17 @@ SIGMA_TIGHT = 1e-2
 #: R < 2.
 S_EDGE = 4.0
 R_EDGE = 2.0
+#: Just past the edge, S_EDGE < s < EDGE_BAND * S_EDGE, a preset's radial cells are
+#: multiplied by EDGE_RADIAL. There the outer transverse mechanism sets in, and with 40 radial
+#: cells the discrete minimiser yields a spurious outer zone: at n = 1, Bi = 724,
+#: delta = 6.72e-4 (s = 4.4) r_y reached 2.23 at 40 and 60 radial cells whatever the wall
+#: fraction or the azimuthal cells, and 1.15, 1.12, 1.10 at 80, 120, 160. The default's Fx
+#: was -9532 with an error estimate of 54, against -9249, -9153, -9115 on those grids and
+#: -9031 for ``paper``. On 43 points at s = 1-10 (Bi = 128-8192) the default was further from a
+#: 160 x 40 solve than twice its estimate (and 0.3 %) at three, all at s = 4.4-6.1
+#: (docs/validation.md, session 6). With 80 radial cells that point gives -9061 (estimate 188).
+EDGE_BAND = 2.0
+EDGE_RADIAL = 2
 #: R is refitted to the production grid's own outer yield radius (R - 1 = MARGIN (r_y - 1),
 #: at least the R_EDGE floor) and the grid re-solved when the probe's R - 1 was more than
 #: SHRINK times that: the probe can see a yielded zone far wider than the thin sheath of the
@@ -283,7 +294,8 @@ def settings(resolution: str | int) -> dict:
     values: the grid spec, the probe, R's margin and growth, the tolerances and the
     extrapolation's order range (the workflow reuses a cached point only if they match)."""
     return {"spec": _spec(resolution), "probe": PROBE, "margin": MARGIN,
-            "r_probe_min": R_PROBE_MIN, "grow": [GROW, MAX_GROW], "edge": [S_EDGE, R_EDGE],
+            "r_probe_min": R_PROBE_MIN, "grow": [GROW, MAX_GROW],
+            "edge": [S_EDGE, R_EDGE, EDGE_BAND, EDGE_RADIAL],
             "shrink": SHRINK,
             "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL,
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
@@ -320,7 +332,9 @@ def solve(
     n, Bi, delta
         Power-law index, Bingham number (2.6) and motion angle.
     resolution
-        A key of :data:`PRESETS` or an integer k (a plain k x k grid, no extrapolation).
+        A key of :data:`PRESETS` (with EDGE_RADIAL times its radial cells just past the
+        window's edge, S_EDGE < s < EDGE_BAND S_EDGE) or an integer k (a plain k x k grid,
+        no extrapolation).
     tol
         Clarabel's relative gap and feasibility tolerance (if None: DEFAULT_TOL, or
         DEFAULT_TOL_POWER for n != 1 at delta < SMALL_DELTA); where the probe's (or the
@@ -362,7 +376,10 @@ def solve(
         probe = _inside(n, Bi, U, R, PROBE, (tol, None, refine), levels)
         R, Fx, D = _outer_radius(probe.r_y), float(probe.res.F[0]), probe.D
     tols = (tol, _gap_tol(U, Fx, D), refine)
-    floor = R_EDGE if delta > 0.0 and float(window_coordinate(delta, n, Bi)) > S_EDGE else 1.0
+    s = float(window_coordinate(delta, n, Bi)) if delta > 0.0 else 0.0
+    floor = R_EDGE if s > S_EDGE else 1.0
+    if isinstance(resolution, str) and S_EDGE < s < EDGE_BAND * S_EDGE:
+        spec["nr"] *= EDGE_RADIAL
     R = max(R, floor)
     fine = _inside(n, Bi, U, R, spec, tols, levels)
     fitted = max(_outer_radius(fine.r_y), floor)
