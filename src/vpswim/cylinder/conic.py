@@ -18,7 +18,9 @@ same for every preset, so grids of one case at different resolutions share one m
 Richardson-extrapolate F from three of them (and D through D = -F.U).
 The radial grid is uniform in log r with tanh clustering at the wall so that
 the viscous wall layer of thickness Bi^(-1/(n+1)) (A9) holds a fraction
-:func:`wall_fraction` of the radial cells.
+:func:`wall_fraction` of the radial cells; just past the window's edge (EDGE_BAND) the
+presets have twice the radial cells. At delta = pi/2 the grid is the fore-aft half
+theta in [0, pi/2] (FORE_AFT_QUADRATURE).
 """
 
 from __future__ import annotations
