@@ -426,3 +426,13 @@ def test_window_edge_band_refines_the_radial_grid() -> None:
     ref = solve_program(disc, n, Bi, U, conic.DEFAULT_TOL, conic.WINDOW_GAP_TOL)
     assert abs(sol.Fx - ref.F[0]) < sol.Fx_error
     assert np.nanmax(sol.r_yield) < 1.3
+
+
+def test_window_edge_band_leaves_shear_thinning_grids_alone() -> None:
+    """At n = 1/2 the band rule is off (the finer radial grids change mechanism there):
+    n = 1/2, Bi = 362, delta = 1.32e-4 (s = 4.4) keeps the preset's radial cells."""
+    from vpswim.asymptotics.cylinder import window_coordinate
+
+    n, Bi, delta = 0.5, 2.0**8.5, 1.3195079107728935e-4
+    assert conic.S_EDGE < float(window_coordinate(delta, n, Bi)) < conic.EDGE_BAND * conic.S_EDGE
+    assert _solve(n, Bi, delta).grid["nr"] == conic.PRESETS["coarse"]["nr"]

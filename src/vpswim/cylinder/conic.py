@@ -19,7 +19,7 @@ Richardson-extrapolate F from three of them (and D through D = -F.U).
 The radial grid is uniform in log r with tanh clustering at the wall so that
 the viscous wall layer of thickness Bi^(-1/(n+1)) (A9) holds a fraction
 :func:`wall_fraction` of the radial cells; just past the window's edge (EDGE_BAND) the
-presets have twice the radial cells. At delta = pi/2 the grid is the fore-aft half
+presets have twice the radial cells for n >= 1. At delta = pi/2 the grid is the fore-aft half
 theta in [0, pi/2] (FORE_AFT_QUADRATURE).
 """
 
@@ -136,15 +136,20 @@ SIGMA_TIGHT = 1e-2
 #: R < 2.
 S_EDGE = 4.0
 R_EDGE = 2.0
-#: Just past the edge, S_EDGE < s < EDGE_BAND * S_EDGE, a preset's radial cells are
-#: multiplied by EDGE_RADIAL. There the outer transverse mechanism sets in, and with 40 radial
+#: Just past the edge, S_EDGE < s < EDGE_BAND * S_EDGE and n >= 1, a preset's radial cells
+#: are multiplied by EDGE_RADIAL. There the outer transverse mechanism sets in, and with 40 radial
 #: cells the discrete minimiser yields a spurious outer zone: at n = 1, Bi = 724,
 #: delta = 6.72e-4 (s = 4.4) r_y reached 2.23 at 40 and 60 radial cells whatever the wall
 #: fraction or the azimuthal cells, and 1.15, 1.12, 1.10 at 80, 120, 160. The default's Fx
 #: was -9532 with an error estimate of 54, against -9249, -9153, -9115 on those grids and
 #: -9031 for ``paper``. On 43 points at s = 1-10 (Bi = 128-8192) the default was further from a
 #: 160 x 40 solve than twice its estimate (and 0.3 %) at three, all at s = 4.4-6.1
-#: (docs/validation.md, session 6). With 80 radial cells that point gives -9061 (estimate 188).
+#: (docs/validation.md, session 6). With 80 radial cells that point gives -9061 (estimate 188);
+#: on the table's 106 band points at n = 1 and 2 Fx moved by a median 1.5e-4, and by 4-5 % at
+#: the one point of each n that had the spurious zone. At n = 1/2 the finer grids change the
+#: mechanism instead: the yielded zone widens (R 2.6 -> 5), Fx falls by up to 48 %, not
+#: monotonically in s, with error estimates of 20-85 %; neither grid is converged there, and
+#: n < 1 keeps the preset's grid until that is understood.
 EDGE_BAND = 2.0
 EDGE_RADIAL = 2
 #: R is refitted to the production grid's own outer yield radius (R - 1 = MARGIN (r_y - 1),
@@ -297,7 +302,7 @@ def settings(resolution: str | int) -> dict:
     extrapolation's order range (the workflow reuses a cached point only if they match)."""
     return {"spec": _spec(resolution), "probe": PROBE, "margin": MARGIN,
             "r_probe_min": R_PROBE_MIN, "grow": [GROW, MAX_GROW],
-            "edge": [S_EDGE, R_EDGE, EDGE_BAND, EDGE_RADIAL],
+            "edge": [S_EDGE, R_EDGE, EDGE_BAND, EDGE_RADIAL, "n >= 1"],
             "shrink": SHRINK,
             "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL,
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
@@ -335,8 +340,8 @@ def solve(
         Power-law index, Bingham number (2.6) and motion angle.
     resolution
         A key of :data:`PRESETS` (with EDGE_RADIAL times its radial cells just past the
-        window's edge, S_EDGE < s < EDGE_BAND S_EDGE) or an integer k (a plain k x k grid,
-        no extrapolation).
+        window's edge, S_EDGE < s < EDGE_BAND S_EDGE, for n >= 1) or an integer k (a plain
+        k x k grid, no extrapolation).
     tol
         Clarabel's relative gap and feasibility tolerance (if None: DEFAULT_TOL, or
         DEFAULT_TOL_POWER for n != 1 at delta < SMALL_DELTA); where the probe's (or the
@@ -380,7 +385,7 @@ def solve(
     tols = (tol, _gap_tol(U, Fx, D), refine)
     s = float(window_coordinate(delta, n, Bi)) if delta > 0.0 else 0.0
     floor = R_EDGE if s > S_EDGE else 1.0
-    if isinstance(resolution, str) and S_EDGE < s < EDGE_BAND * S_EDGE:
+    if isinstance(resolution, str) and n >= 1.0 and S_EDGE < s < EDGE_BAND * S_EDGE:
         spec["nr"] *= EDGE_RADIAL
     R = max(R, floor)
     fine = _inside(n, Bi, U, R, spec, tols, levels)
