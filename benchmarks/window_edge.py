@@ -60,7 +60,7 @@ def main(argv: list[str] | None = None) -> int:
                 U = (math.sin(delta), math.cos(delta))
                 spec = {**conic.PRESETS["default"], "nr": nr, "ntheta": ntheta}
                 disc = conic.discretise(n, Bi, sol.grid["R"], spec, U)
-                tol = conic.DEFAULT_TOL if n == 1.0 else conic.DEFAULT_TOL_POWER
+                tol = conic.default_tol(n, delta)
                 ref = solve_program(disc, n, Bi, U, tol, conic.WINDOW_GAP_TOL)
                 F = math.hypot(sol.Fx, sol.Fz)
                 estimate = math.hypot(sol.Fx_error, sol.Fz_error) / F

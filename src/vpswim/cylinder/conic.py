@@ -202,6 +202,12 @@ def wall_fraction(thin: float, ell: float) -> float:
     return thin * (1.0 - 0.5 * ell)
 
 
+def default_tol(n: float, delta: float) -> float:
+    """Clarabel's tolerance when none is given: DEFAULT_TOL_POWER for the rotated-cone
+    programs (n != 1) at delta < SMALL_DELTA, else DEFAULT_TOL."""
+    return DEFAULT_TOL_POWER if n != 1.0 and delta < SMALL_DELTA else DEFAULT_TOL
+
+
 def discretise(n: float, Bi: float, R: float, spec: dict, U: tuple[float, float]
                 ) -> Discretisation:
     """The grid's discretisation, restricted to psi (w) alone for U = (1, 0) ((0, 1)).
@@ -368,9 +374,7 @@ def solve(
         discretisation error (``Fx_error``, ``Fz_error`` estimate that).
     """
     t0 = time.perf_counter()
-    if tol is None:
-        tol = DEFAULT_TOL_POWER if n != 1.0 and delta < SMALL_DELTA else DEFAULT_TOL
-    tol = float(tol)
+    tol = default_tol(n, delta) if tol is None else float(tol)
     spec = _spec(resolution)
     # exact at delta = pi/2 (cos gives 6e-17), where the program drops w (conic_discrete.restrict)
     U = (1.0, 0.0) if delta == 0.5 * math.pi else (math.sin(delta), math.cos(delta))
@@ -467,7 +471,10 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     gd_q = np.where(_yielded(res, Bi), res.gammadot, 0.0)
     fields = disc.nodal_fields(res.y, U)
     theta, u = unfold(disc, fields["u"], odd=True)
-    gammadot = unfold(disc, np.maximum(_nodal(disc, gd_q), 0.0))[1]
+
+    def even(field: np.ndarray) -> np.ndarray:
+        return unfold(disc, field)[1]
+
     statuses = [lv.res.status for lv in (fine, *coarse)]
     solved = all(st in SOLVED for st in statuses)
     inside = fine.inside
@@ -485,10 +492,9 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     return CylinderSolution(
         n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=residual,
         iterations=res.iterations, seconds=0.0, converged=converged, reason=reason,
-        method="conic", r=disc.r, theta=theta, u=u, v=unfold(disc, fields["v"])[1],
-        w=unfold(disc, fields["w"])[1], gammadot=gammadot,
-        tau=unfold(disc, _nodal(disc, res.tau))[1],
-        r_yield=yield_surface.resample(theta, unfold(disc, r_y)[1]),
+        method="conic", r=disc.r, theta=theta, u=u, v=even(fields["v"]), w=even(fields["w"]),
+        gammadot=even(np.maximum(_nodal(disc, gd_q), 0.0)), tau=even(_nodal(disc, res.tau)),
+        r_yield=yield_surface.resample(theta, even(r_y)),
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "R": R,
               "wall_fraction": wall_fraction(spec["wall"], wall_layer(n, Bi)),
               "h_wall": float(disc.r[1] - disc.r[0]),
