@@ -10,8 +10,13 @@ delta -> -delta and z -> -z maps delta -> pi - delta.
 
 from __future__ import annotations
 
+import ast
+import hashlib
 import importlib
+import importlib.util
 import math
+from functools import cache
+from pathlib import Path
 
 import numpy as np
 
@@ -88,7 +93,54 @@ def solver_settings(method: str, resolution: str | int) -> dict:
     same result."""
     require_choice("method", method, tuple(METHODS))
     module = importlib.import_module(METHODS[method])
-    return {"method": method, "resolution": resolution, **module.settings(resolution)}
+    return {
+        "method": method,
+        "resolution": resolution,
+        "revision": solver_revision(method),
+        **module.settings(resolution),
+    }
+
+
+@cache
+def solver_revision(method: str) -> str:
+    """SHA-256 (first 16 hex digits) of the source of ``method``'s module and of every
+    ``vpswim`` module it imports, transitively: any edit to the code a solve runs changes it,
+    so a cached or shipped result made by other code is recognised as stale."""
+    require_choice("method", method, tuple(METHODS))
+    digest = hashlib.sha256()
+    for name in sorted(_vpswim_imports(METHODS[method])):
+        digest.update(name.encode())
+        digest.update(Path(importlib.util.find_spec(name).origin).read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def _vpswim_imports(root: str) -> set[str]:
+    """``root`` and the ``vpswim`` modules it imports, transitively (static: ``ast``)."""
+    seen: set[str] = set()
+    todo = [root]
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        tree = ast.parse(Path(importlib.util.find_spec(name).origin).read_bytes())
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                found = [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                found = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]
+            else:
+                continue
+            todo += [f for f in found if f.split(".")[0] == "vpswim" and _is_module(f)]
+    return seen
+
+
+def _is_module(name: str) -> bool:
+    """Whether ``name`` is a module (not a name imported from one)."""
+    try:
+        return importlib.util.find_spec(name) is not None
+    except ModuleNotFoundError:
+        return False
 
 
 def _map_back(sol: CylinderSolution, delta: float, sx: float, sz: float) -> CylinderSolution:
@@ -120,4 +172,11 @@ def _map_back(sol: CylinderSolution, delta: float, sx: float, sz: float) -> Cyli
     )
 
 
-__all__ = ["CylinderSolution", "solve_cylinder", "solver_settings", "METHODS", "DEFAULT_METHOD"]
+__all__ = [
+    "CylinderSolution",
+    "solve_cylinder",
+    "solver_settings",
+    "solver_revision",
+    "METHODS",
+    "DEFAULT_METHOD",
+]
