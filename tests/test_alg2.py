@@ -107,7 +107,7 @@ def test_window_matches_linear_response(Bi):
     """n = 1, delta -> 0: the 2D solver against the 1D Stokes problem of axial.py."""
     delta = 1e-5
     sol = alg2.solve(1.0, Bi, delta, resolution="coarse")
-    assert sol.Fx / delta == pytest.approx(transverse_linear_response(Bi), rel=2e-3)
+    assert sol.Fx / delta == pytest.approx(transverse_linear_response(1.0, Bi), rel=2e-3)
     assert sol.Fz == pytest.approx(axial_solution(1.0, Bi).Fz, rel=1e-4)
 
 

@@ -6,7 +6,12 @@ import numpy as np
 import pytest
 
 from vpswim.asymptotics import alpha_n, axial_plug_radius_thin_gap, powerlaw_axial_force
-from vpswim.cylinder.axial import axial_solution, plug_radius, transverse_linear_response
+from vpswim.cylinder.axial import (
+    axial_solution,
+    linear_response,
+    plug_radius,
+    transverse_linear_response,
+)
 
 
 @pytest.mark.parametrize("Bi", [1e-3, 0.1, 1.0, 30.0, 1e3])
@@ -55,15 +60,33 @@ def test_power_law_limit_2_8():
     assert gaps[2] < 1e-4
 
 
-def test_linear_response_converged_in_degree():
-    for Bi in (0.1, 10.0):
-        assert transverse_linear_response(Bi, 24) == pytest.approx(
-            transverse_linear_response(Bi, 40), rel=1e-6)
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_linear_response_converged_in_degree(n):
+    """The Ritz space (1 - x)^(2+1/n) x polynomials carries the sheath's endpoint
+    behaviour: spectral convergence at every n."""
+    for Bi in (0.1, 10.0, 1000.0):
+        assert transverse_linear_response(n, Bi, 24) == pytest.approx(
+            transverse_linear_response(n, Bi, 40), rel=1e-8)
 
 
-def test_linear_response_tends_to_window_limit():
-    # (2.9a)/(A16): Fx/delta -> -alpha_1 pi Bi^2 as Bi -> oo, alpha_1 = 9
-    ratios = [transverse_linear_response(Bi) / (-alpha_n(1.0) * math.pi * Bi**2)
-              for Bi in (10.0, 100.0, 1e3, 1e4)]
-    assert all(a > b > 1.0 for a, b in zip(ratios, ratios[1:], strict=False))
-    assert ratios[-1] < 1.03
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_linear_response_tends_to_window_limit(n):
+    """(2.9a)/(A16): Fx/delta -> -alpha_n pi Bi^((n+3)/(n+1)), from above, with the thin-gap
+    expansion's first correction O(Bi^(-1/(n+1))) (r = 1 + Bi^(-1/(n+1)) xi, (A9))."""
+    Bi = np.array([1e2, 1e3, 1e4, 1e5])
+    limit = -alpha_n(n) * math.pi * Bi ** ((n + 3) / (n + 1))
+    excess = np.array([transverse_linear_response(n, b) for b in Bi]) / limit - 1.0
+    assert np.all(excess > 0) and np.all(np.diff(excess) < 0)
+    slopes = np.diff(np.log(excess)) / np.diff(np.log(Bi))
+    assert slopes[-1] == pytest.approx(-1.0 / (n + 1.0), abs=0.03)
+
+
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_linear_response_fields_meet_the_wall_and_the_plug(n):
+    """psi = delta f sin(theta): u = delta cos(theta), v = -delta sin(theta) at r = 1 (App. A.1),
+    and the in-plane flow vanishes at the plug r_p."""
+    lr = linear_response(n, 30.0)
+    assert lr.f(np.array([1.0]))[0] == pytest.approx(1.0, abs=1e-9)
+    assert lr.df(np.array([1.0]))[0] == pytest.approx(1.0, abs=1e-6)
+    assert abs(lr.f(np.array([lr.r_p]))[0]) < 1e-12
+    assert abs(lr.df(np.array([lr.r_p]))[0]) < 1e-12

@@ -190,12 +190,19 @@ def test_force_angle_does_not_overshoot_at_the_window_edge() -> None:
 
 def test_richardson_extrapolates_only_monotone_levels() -> None:
     """f = 1 + h^2 on h = 1, 2, 4 is extrapolated exactly (order 2, error estimate = the
-    correction); a sequence that is not monotone is returned unextrapolated with the last
-    difference as its error estimate."""
+    correction); f = 1 + h on h = 1, 2, 4 (order 1, below ORDER_RANGE) is extrapolated at
+    the clipped order but its error bar is the first-order correction, which bounds the
+    true error; a sequence that is not monotone, or whose differences grow, is returned
+    unextrapolated with the spread of its levels as its error estimate."""
     value, order, error = conic.richardson(np.array([2.0, 5.0, 17.0]))
     assert (value, order, error) == pytest.approx((1.0, 2.0, 1.0))
+    value, order, error = conic.richardson(np.array([2.0, 3.0, 5.0]))
+    assert order == conic.ORDER_RANGE[0]
+    assert error == pytest.approx(1.0) and error >= abs(value - 1.0)
     value, order, error = conic.richardson(np.array([1.0, 1.1, 0.95]))
-    assert value == 1.0 and math.isinf(order) and error == pytest.approx(0.1)
+    assert value == 1.0 and math.isinf(order) and error == pytest.approx(0.15)
+    value, order, error = conic.richardson(np.array([1.0, 1.2, 1.3]))
+    assert value == 1.0 and math.isinf(order) and error == pytest.approx(0.3)
 
 
 def test_extrapolated_dissipation_keeps_the_energy_identity() -> None:
@@ -246,7 +253,7 @@ def test_plastic_transverse_limit() -> None:
 def test_linear_tilt_response() -> None:
     """n = 1, delta -> 0: Fx/delta matches the semi-analytic 1D Stokes problem (A.2)."""
     delta = 1e-5
-    exact = axial.transverse_linear_response(10.0)
+    exact = axial.transverse_linear_response(1.0, 10.0)
     f = [_solve(1.0, 10.0, delta, resolution=k).Fx / delta for k in (24, 48)]
     assert abs(f[1] - exact) < abs(f[0] - exact)
     assert f[1] == pytest.approx(exact, rel=0.015)
@@ -411,7 +418,9 @@ def test_window_edge_band_refines_the_radial_grid() -> None:
     """n = 1, Bi = 724, delta = 6.72e-4 (s = 4.4, just past the window's edge): with 40 radial
     cells the default grid yields a spurious outer zone and overestimates |Fx| by 4 % with an
     error estimate of 0.6 %; with EDGE_RADIAL times the cells it is within its error estimate
-    of a plain 120 x 40 solve on the same R."""
+    of a plain 120 x 40 solve on the same R, and its yielded zone ends inside R. (Where a
+    weakly yielded outer zone ends is not asserted: the interior-point iterate leaves
+    gdot ~ tol in plugs, and that radius moves with the machine's floating point.)"""
     from vpswim.asymptotics.cylinder import window_coordinate
     from vpswim.cylinder.conic_program import solve_program
 
@@ -425,7 +434,7 @@ def test_window_edge_band_refines_the_radial_grid() -> None:
     disc = conic.discretise(n, Bi, sol.grid["R"], conic._spec(40) | {"nr": 120}, U)
     ref = solve_program(disc, n, Bi, U, conic.DEFAULT_TOL, conic.WINDOW_GAP_TOL)
     assert abs(sol.Fx - ref.F[0]) < sol.Fx_error
-    assert np.nanmax(sol.r_yield) < 1.3
+    assert np.all(sol.r_yield < sol.grid["R"])
 
 
 def test_window_edge_band_leaves_shear_thinning_grids_alone() -> None:
@@ -436,3 +445,26 @@ def test_window_edge_band_leaves_shear_thinning_grids_alone() -> None:
     n, Bi, delta = 0.5, 2.0**8.5, 1.3195079107728935e-4
     assert conic.S_EDGE < float(window_coordinate(delta, n, Bi)) < conic.EDGE_BAND * conic.S_EDGE
     assert _solve(n, Bi, delta).grid["nr"] == conic.PRESETS["coarse"]["nr"]
+
+
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> None:
+    """Below the overlap angle delta_c the preset returns Fx = delta L(n, Bi) (App. A.2);
+    the full solve at delta_c agrees with delta_c L to the default preset's accuracy (~1 % in
+    the deep window) plus the O(s^2) departure at s = S_OVERLAP, and the error bar shrinks as
+    (delta / delta_c)^2."""
+    from vpswim.cylinder import linear_window
+
+    Bi = 16.0
+    d_c = linear_window.overlap_angle(n, Bi)
+    L = axial.transverse_linear_response(n, Bi)
+    deep = [conic.solve(n, Bi, d_c / k) for k in (4.0, 40.0)]
+    assert all(s.converged and s.grid["linear_response"] for s in deep)
+    assert deep[0].Fx == pytest.approx(L * d_c / 4.0, rel=1e-12)
+    assert deep[0].Fz == pytest.approx(axial.axial_solution(n, Bi).Fz, rel=1e-12)
+    assert abs(deep[0].grid["overlap_Fx"] / (L * d_c) - 1.0) < 0.02
+    assert deep[0].Fx_error < 0.01 * abs(deep[0].Fx)
+    ratio = (deep[1].Fx_error / abs(deep[1].Fx)) / (deep[0].Fx_error / abs(deep[0].Fx))
+    assert ratio == pytest.approx(0.01, rel=1e-6)
+    assert deep[0].D == pytest.approx(-(deep[0].Fx * math.sin(d_c / 4) + deep[0].Fz
+                                        * math.cos(d_c / 4)), rel=1e-14)

@@ -39,7 +39,18 @@ def test_an_edit_changes_only_the_revision_of_the_method_that_runs_it(tmp_path):
     before = _revisions(copy)
     assert before == (solver_revision("conic"), solver_revision("alg2"))
     target = copy / "vpswim" / "cylinder" / "conic_program.py"
-    target.write_text(target.read_text() + "\n# an edit\n")
+    target.write_text(target.read_text() + "\n_EDIT = 1\n")
     after = _revisions(copy)
     assert after[0] != before[0]
     assert after[1] == before[1]
+
+
+def test_comments_and_blank_lines_do_not_change_it(tmp_path):
+    copy = tmp_path / "src"
+    shutil.copytree(SRC / "vpswim", copy / "vpswim",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    target = copy / "vpswim" / "cylinder" / "conic.py"
+    text = target.read_text()
+    assert "import math\n" in text
+    target.write_text("# a comment\n\n" + text.replace("import math\n", "import math  # why\n\n"))
+    assert _revisions(copy)[0] == solver_revision("conic")

@@ -15,6 +15,7 @@ import hashlib
 import importlib
 import importlib.util
 import math
+import tokenize
 from functools import cache
 from pathlib import Path
 
@@ -57,7 +58,8 @@ def solve_cylinder(
         One of :data:`METHODS`.
     resolution
         A preset name of the method (``"coarse"``, ``"default"``, ``"paper"``)
-        or an integer base resolution.
+        or an integer k: k radial cells for every method (conic: and k azimuthal cells on
+        [0, pi], no extrapolation; alg2: 4k/5 Fourier modes).
     tol
         Convergence tolerance (method default if ``None``).
     warm_start
@@ -104,14 +106,26 @@ def solver_settings(method: str, resolution: str | int) -> dict:
 @cache
 def solver_revision(method: str) -> str:
     """SHA-256 (first 16 hex digits) of the source of ``method``'s module and of every
-    ``vpswim`` module it imports, transitively: any edit to the code a solve runs changes it,
-    so a cached or shipped result made by other code is recognised as stale."""
+    ``vpswim`` module it imports, transitively, without comments and blank lines: any edit to
+    the code a solve runs (or to its docstrings) changes it, so a cached or shipped result
+    made by other code is recognised as stale."""
     require_choice("method", method, tuple(METHODS))
     digest = hashlib.sha256()
     for name in sorted(_vpswim_imports(METHODS[method])):
         digest.update(name.encode())
-        digest.update(Path(importlib.util.find_spec(name).origin).read_bytes())
+        digest.update(_code(Path(importlib.util.find_spec(name).origin)).encode())
     return digest.hexdigest()[:16]
+
+
+def _code(path: Path) -> str:
+    """The source at ``path`` without its comments, trailing blanks and blank lines."""
+    lines = path.read_text(encoding="utf-8").splitlines()
+    with path.open("rb") as fh:
+        for tok in tokenize.tokenize(fh.readline):
+            if tok.type == tokenize.COMMENT:
+                (row, col), _ = tok.start, tok.end
+                lines[row - 1] = lines[row - 1][:col]
+    return "\n".join(line.rstrip() for line in lines if line.strip())
 
 
 def _vpswim_imports(root: str) -> set[str]:

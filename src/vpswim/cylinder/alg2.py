@@ -470,12 +470,13 @@ def _solution(disc: Discretisation, run: _Run, n: float, Bi: float, delta: float
     gammadot = np.sqrt(np.sum(st.gamma**2, axis=0))
     tau = np.sqrt(np.sum(st.lam**2, axis=0))
     r_y = outer_yield_radius(disc.rq, gammadot, n)
-    reason = run.reason + ("; yielded zone reaches R" if np.any(np.isnan(r_y)) else "")
+    inside = bool(np.all(r_y < disc.grid.R))  # NaN where the last point is yielded
+    reason = run.reason + ("" if inside else "; yielded zone reaches R")
     grid = {**disc.grid.describe(), "points": "gauss", "rho": st.rho, "R_growths": growth}
     return CylinderSolution(
         n=n, Bi=Bi, delta=delta, Fx=run.Fx, Fz=run.Fz, D=run.D, energy_gap=run.gap,
         residual=run.residual, iterations=iterations, seconds=seconds,
-        converged=run.converged, reason=reason, method="alg2", r=disc.rq,
+        converged=run.converged and inside, reason=reason, method="alg2", r=disc.rq,
         theta=disc.grid.theta, u=u, v=v, w=w, gammadot=gammadot, tau=tau,
         r_yield=resample(disc.grid.theta, r_y), grid=grid,
     )

@@ -1,4 +1,4 @@
-"""Exact axial flow (A7)-(A8) and, for n = 1, the linear response to a small tilt.
+"""Exact axial flow (A7)-(A8) and the linear response to a small tilt (App. A.2).
 
 For purely axial motion (delta = 0) the yielded fluid is the annulus
 1 < r < r_p. The stress is tau_rz = -r_p Bi / r (A7a), so that
@@ -9,22 +9,22 @@ For purely axial motion (delta = 0) the yielded fluid is the annulus
 with r_p fixed by w(r_p) = 0. The drag is Fz = -2 pi r_p Bi and the
 dissipation D = 2 pi int_1^{r_p} (|w_r|^(n+1) + Bi |w_r|) r dr equals -Fz.
 
-For n = 1 and delta -> 0 (App. A.2 at finite Bi) the in-plane flow is a
-perturbation of the axial one whose in-plane stresses are
-tau_ij = (1 + Bi / gdot_0) gdot_ij = r_p / (r_p - r) gdot_ij: a Stokes flow in
-1 < r < r_p with that effective viscosity, rigid at rest at r = r_p.
-:func:`transverse_linear_response` solves it by a Ritz method.
+As delta -> 0 (App. A.2 at finite Bi) the in-plane flow is a perturbation of
+the axial one whose in-plane stresses are tau_ij = (gdot_0^(n-1) + Bi / gdot_0) gdot_ij:
+a Stokes flow in 1 < r < r_p with that effective viscosity, rigid at rest at
+r = r_p. :func:`linear_response` solves it by a Ritz method.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.polynomial import Polynomial
 from numpy.polynomial.legendre import Legendre
-from scipy import integrate, optimize
+from scipy import integrate, optimize, special
 
 from vpswim._checks import require_range
 
@@ -115,54 +115,108 @@ def axial_solution(n: float, Bi: float) -> AxialSolution:
     return AxialSolution(n=sol.n, Bi=sol.Bi, r_p=r_p, Fz=sol.Fz, D=D)
 
 
-def transverse_linear_response(Bi: float, degree: int = 32) -> float:
-    """Linear transverse drag Fx/delta as delta -> 0 for a Bingham fluid (n = 1).
+@dataclass(frozen=True)
+class LinearResponse:
+    """The in-plane flow linear in delta at delta -> 0 (App. A.2): psi = delta f(r) sin(theta).
 
-    The in-plane perturbation psi = f(r) sin(theta) of the axial flow minimises
-    pi int_1^{r_p} mu [4 ((f/r)')^2 + (f'' - f'/r + f/r^2)^2] r dr with the
-    effective viscosity mu = r_p / (r_p - r), f(1) = f'(1) = 1 and
-    f = f' = f'' = 0 at r = r_p (finite dissipation against the singular mu);
-    the drag is minus that minimum (virtual power for a linear problem). As
-    Bi -> oo it tends to -alpha_1 pi Bi^2 = -9 pi Bi^2 ((2.9a), (A16)).
+    Attributes
+    ----------
+    n, Bi, r_p
+        Power-law index, Bingham number and the axial yield radius (A8).
+    L
+        Fx / delta as delta -> 0 (negative).
+    f, df
+        f(r) and f'(r) for r >= 1 (zero for r >= r_p); u = delta f cos(theta) / r and
+        v = -delta f' sin(theta).
+    """
+
+    n: float
+    Bi: float
+    r_p: float
+    L: float
+    f: Callable[[np.ndarray], np.ndarray]
+    df: Callable[[np.ndarray], np.ndarray]
+
+
+def transverse_linear_response(n: float, Bi: float, degree: int = 32) -> float:
+    """Linear transverse drag Fx/delta as delta -> 0 at finite Bi (App. A.2), any n
+    (:func:`linear_response`)."""
+    return linear_response(n, Bi, degree).L
+
+
+def linear_response(n: float, Bi: float, degree: int = 32) -> LinearResponse:
+    """The in-plane flow and drag Fx/delta as delta -> 0 at finite Bi (App. A.2), any n.
+
+    The in-plane perturbation of the axial flow (A7)-(A8) has strain orthogonal
+    to the base strain w_r, so its stresses see the secant viscosity
+    mu = gdot_0^(n-1) + Bi / gdot_0 of the base flow, gdot_0 = |w_r| (A4):
+    a Stokes flow in 1 < r < r_p, rigid at rest at r = r_p. With
+    psi = f(r) sin(theta) it minimises
+    pi int_1^{r_p} mu [4 ((f/r)')^2 + (f'' - f'/r + f/r^2)^2] r dr with
+    f(1) = f'(1) = 1 and f = f' = 0 at r_p; the drag is minus that minimum
+    (virtual power of the linear in-plane problem). As Bi -> oo it tends to
+    -alpha_n pi Bi^((n+3)/(n+1)) ((2.9a), (A16)).
+
+    Ritz method: near r_p, mu ~ (r_p - r)^(-1/n) and f ~ (r_p - r)^(2+1/n)
+    (the sheath profile (A12)-(A14)), so the trial space is
+    (1 - x)^(2+1/n) times polynomials in x = (r - 1)/(r_p - 1), and the
+    integrand, (1 - x)^(1/n) times a smooth function, is integrated by
+    Gauss-Jacobi quadrature with that weight.
 
     Parameters
     ----------
+    n
+        Power-law index.
     Bi
         Bingham number (2.6).
     degree
-        Degree of the Legendre polynomial multiplying x^2 (1 - x)^3 in the
-        Ritz trial space, x = (r - 1) / (r_p - 1).
+        Degree of the Legendre polynomial multiplying x^2 (1 - x)^(2+1/n).
     """
-    r_p = plug_radius(1.0, Bi)
+    n = require_range("n", n, 0.0, None, lo_open=True)
+    r_p = plug_radius(n, Bi)
     L = r_p - 1.0
-    x = Polynomial([0.0, 1.0])
-    lift = (1 - x) ** 3 * (1 + (L + 3) * x)  # f(0) = 1, df/dx(0) = L, zero to 2nd order at 1
-    bubble = x**2 * (1 - x) ** 3
-    xq, wq = np.polynomial.legendre.leggauss(4 * degree + 40)
-    xq, wq = 0.5 * (xq + 1.0), 0.5 * wq
+    m = 2.0 + 1.0 / n
+    xq, wq = special.roots_jacobi(2 * degree + 40, 1.0 / n, 0.0)  # weight (1 - x)^(1/n)
+    xq, wq = 0.5 * (xq + 1.0), wq / 2.0 ** (1.0 / n + 1.0)
     r = 1.0 + L * xq
-    weight = np.sqrt(math.pi * wq * r * r_p / (1.0 - xq))  # mu r dr = r_p r dx / (1 - x)
+    gdot = (Bi * (r_p - r) / r) ** (1.0 / n)
+    mu_smooth = (gdot ** (n - 1.0) + Bi / gdot) * (1.0 - xq) ** (1.0 / n)  # smooth at x = 1
+    weight = np.sqrt(math.pi * wq * mu_smooth * r * L) / (1.0 - xq) ** (1.0 / n)
 
-    def strain(f: np.ndarray, f1: np.ndarray, f2: np.ndarray) -> np.ndarray:
-        """Weighted (g_rr, g_rtheta) of psi = f sin(theta); f1, f2 are x-derivatives."""
-        f1, f2 = f1 / L, f2 / L**2
+    def strain(q: tuple[np.ndarray, ...], p: Polynomial | Legendre) -> np.ndarray:
+        """Weighted (g_rr, g_rtheta) of psi = q(x) p(x) sin(theta), q given with its first
+        two x-derivatives at the nodes (Leibniz rule: p stays well conditioned)."""
+        p0, p1, p2 = p(xq), p.deriv(1)(xq), p.deriv(2)(xq)
+        f = q[0] * p0
+        f1 = (q[1] * p0 + q[0] * p1) / L
+        f2 = (q[2] * p0 + 2.0 * q[1] * p1 + q[0] * p2) / L**2
         g_rr = 2.0 * (f1 / r - f / r**2)
         g_rt = -f2 + f1 / r - f / r**2
         return np.concatenate([weight * g_rr, weight * g_rt])
 
-    def derivs(p: Polynomial | Legendre) -> list[np.ndarray]:
-        return [p.deriv(k)(xq) if k else p(xq) for k in range(3)]
-
-    q0, q1, q2 = derivs(bubble)
-    columns = []
-    for j in range(degree + 1):  # Leibniz rule keeps the Legendre factor well conditioned
-        p0, p1, p2 = derivs(Legendre.basis(j, domain=[0, 1]))
-        columns.append(strain(q0 * p0, q1 * p0 + q0 * p1, q2 * p0 + 2 * q1 * p1 + q0 * p2))
-    A = np.stack(columns, axis=1)
-    b0 = strain(*derivs(lift))
+    y = 1.0 - xq
+    edge = (y**m, -m * y ** (m - 1.0), m * (m - 1.0) * y ** (m - 2.0))  # (1 - x)^m
+    bubble = (xq**2 * edge[0], 2.0 * xq * edge[0] + xq**2 * edge[1],
+              2.0 * edge[0] + 4.0 * xq * edge[1] + xq**2 * edge[2])  # x^2 (1 - x)^m
+    b0 = strain(edge, Polynomial([1.0, L + m]))  # f(0) = 1, df/dx(0) = L
+    A = np.stack([strain(bubble, Legendre.basis(j, domain=[0, 1])) for j in range(degree + 1)],
+                 axis=1)
     coef, *_ = np.linalg.lstsq(A, -b0, rcond=None)
     residual = b0 + A @ coef
-    return -float(residual @ residual)
+    g = Polynomial([1.0, L + m]) + Polynomial([0.0, 0.0, 1.0]) * sum(
+        c * Legendre.basis(j, domain=[0, 1]).convert(kind=Polynomial)
+        for j, c in enumerate(coef))  # f = (1 - x)^m g(x); exact coefficients, few digits lost
+
+    def f(rr: np.ndarray) -> np.ndarray:
+        xx = np.clip((np.asarray(rr, float) - 1.0) / L, 0.0, 1.0)
+        return (1.0 - xx) ** m * g(xx)
+
+    def df(rr: np.ndarray) -> np.ndarray:
+        xx = np.clip((np.asarray(rr, float) - 1.0) / L, 0.0, 1.0)
+        return ((1.0 - xx) ** m * g.deriv()(xx) - m * (1.0 - xx) ** (m - 1.0) * g(xx)) / L
+
+    return LinearResponse(n=n, Bi=float(Bi), r_p=r_p, L=-float(residual @ residual), f=f, df=df)
 
 
-__all__ = ["AxialSolution", "axial_solution", "plug_radius", "transverse_linear_response"]
+__all__ = ["AxialSolution", "LinearResponse", "axial_solution", "linear_response", "plug_radius",
+           "transverse_linear_response"]

@@ -25,6 +25,7 @@ theta in [0, pi/2] (FORE_AFT_QUADRATURE).
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 import time
@@ -34,54 +35,33 @@ import numpy as np
 from scipy import optimize
 
 from vpswim._checks import require_choice, require_range
-from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder import axial, yield_surface
+from vpswim.asymptotics.cylinder import axial_plug_radius_thin_gap, window_coordinate
+from vpswim.cylinder import axial, linear_window, yield_surface
 from vpswim.cylinder.conic_discrete import Discretisation, build, restrict, unfold
 from vpswim.cylinder.conic_program import SOLVED, ConicResult, solve_program
 from vpswim.cylinder.solution import CylinderSolution
+from vpswim.rheology import dissipation as dissipation_density
 
 log = logging.getLogger(__name__)
 
-#: Fraction of the radial cells inside a thin wall layer (A9) when the grid is clustered;
-#: it falls linearly with the layer's thickness ell to half of this where ell fills the
-#: unit gap (low Bi: no boundary layer), :func:`wall_fraction`. Near delta = pi/2 the small
-#: axial flow shears almost only across this layer, so Fz needs it resolved: with 0.15
-#: everywhere (until session 5) the default preset's Fz was off by up to 13.6 % (n = 1/2,
-#: Bi = 32, delta = 1.42; n = 1, Bi = 32: 4.1 %) against ALG2, whose own default and paper
-#: presets agree to 0.03 % there (benchmarks in docs/validation.md, session 5).
+# Each constant's measurement is in docs/solver.md and the benchmark named beside it.
+
+#: Share of the radial cells in a thin wall layer (A9), :func:`wall_fraction`; F_z near
+#: delta = pi/2 needs the layer resolved (benchmarks/axial_near_perpendicular.py).
 WALL_FRACTION = 0.3
-#: Quadrature rule of :mod:`vpswim.cylinder.conic_discrete` (half the cones of "quarter",
-#: forces within 0.02% of it at 48 and 96 cells).
+#: Quadrature rule of :mod:`vpswim.cylinder.conic_discrete`: half the cones of "quarter",
+#: forces within 0.02 % of it (benchmarks/cylinder.py).
 QUADRATURE = "diagonal"
-#: The rule of the fore-aft half grid at delta = pi/2 (conic_discrete.build): there the
-#: quarter rule is exactly the full grid's (1e-9 in F), with the cones of the full diagonal
-#: rule and half its unknowns. The diagonal rule owes its accuracy to the mirror image of
-#: its diagonals across theta = pi/2: on the half grid alone it was 0.75 % (n = 1,
-#: Bi = 100), 0.84 % (n = 1/2, Bi = 10) and 0.3 % (n = 2) off the full grid at 40^2, and
-#: alternating diagonals made it worse (2-23 %).
+#: The rule of the fore-aft half grid at delta = pi/2: "quarter" is there exactly the full
+#: grid's program (tests/test_conic.py); "diagonal" is not, on a half grid.
 FORE_AFT_QUADRATURE = "quarter"
-#: Richardson extrapolation: the order is observed per quantity from three nested
-#: grids (N, N/2, N/4) and clipped to ORDER_RANGE (measured on finer grids: Fx 1.4-1.8,
-#: Fz 2-2.8, n = 1/2 at low Bi ~1; an N/4 grid is too coarse to be trusted below
-#: 1.5); RICHARDSON_ORDER stands in when the differences do not shrink, and a sequence
-#: that is not monotone is not extrapolated (:func:`richardson`).
+#: Richardson extrapolation from three nested grids: the observed order clipped to
+#: ORDER_RANGE, RICHARDSON_ORDER where the differences do not shrink
+#: (benchmarks/preset_accuracy.py).
 RICHARDSON_ORDER = 1.5
 ORDER_RANGE = (1.5, 2.5)
-#: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson`` adds
-#: solves with 1/2 and 1/4 of the cells on the same R and extrapolates F (and D with it).
-#: Measured force errors on the issue-3 case set (n = 1, delta = pi/2, Bi = 10..4096;
-#: Bi = 100 at delta = 0.05 and 1e-3; Bi = 1000 at delta = 1e-3; n = 1/2, 2 at Bi = 10):
-#:
-#: * ``default`` (40^2 extrapolated from 40^2, 20^2, 10^2): <= 0.064 % against ``paper``
-#:   (``python benchmarks/cylinder.py --methods conic``, session 5; <= 0.13 % with the
-#:   wall fraction of 0.15 before it), 0.15-2.8 s; docs/validation.md has it on samples
-#:   of the table's range (``benchmarks/preset_accuracy.py``, against ``paper``:
-#:   F_x median 0.11 %; ``benchmarks/axial_near_perpendicular.py``, F_z near pi/2
-#:   against ALG2: median 0.18 %, max 2.6 %);
-#: * measured with the wall fraction of 0.15, against a converged reference (Richardson
-#:   from 192^2, 96^2, 48^2; its own uncertainty 0.01-0.1 %): ``coarse`` (24^2, plain)
-#:   0.12-3.2 % (worst: delta = 1e-3, Bi = 100), 0.1-0.6 s; ``paper`` (96^2
-#:   extrapolated) <= 0.08 %, 5-10 s (n = 1).
+#: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson`` adds the
+#: 1/2 and 1/4 grids on the same R (errors: benchmarks/cylinder.py, preset_accuracy.py).
 PRESETS: dict[str, dict] = {
     "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION, "quadrature": QUADRATURE},
     "default": {"nr": 40, "ntheta": 40, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
@@ -89,9 +69,8 @@ PRESETS: dict[str, dict] = {
     "paper": {"nr": 96, "ntheta": 96, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
               "richardson": True},
 }
-#: The probe that locates the outer yield radius (the same for every preset, so
-#: that the presets are refinements of one grid; half the wall fraction, 0.15 at large
-#: Bi as before session 5, keeps its cells out where the yield surface is).
+#: The probe that locates the outer yield radius, the same for every preset (so that the
+#: presets refine one grid); half the wall fraction keeps its cells where r_y is.
 PROBE = {"nr": 16, "ntheta": 16, "wall": WALL_FRACTION / 2, "quadrature": QUADRATURE}
 #: Outer radius relative to the outer yield radius: R - 1 = MARGIN (r_y - 1).
 MARGIN = 1.5
@@ -102,73 +81,30 @@ PLUG_TOL = 1e-4
 #: Strain rate, relative to its maximum, above which a point counts as yielded.
 GDOT_TOL = 1e-4
 #: Clarabel's relative gap and feasibility tolerance: DEFAULT_TOL, or DEFAULT_TOL_POWER for
-#: n != 1 (the rotated-cone programs) at delta < SMALL_DELTA. At delta >= SMALL_DELTA
-#: (n = 1/2, 1, 2; Bi = 512, 4096; delta = 0.157, 0.5) Fx moved by <= 8e-5 from 1e-8 to a
-#: duality gap of 1e-13, but by up to 9e-4 from 1e-7.
+#: n != 1 (rotated cones) at delta < SMALL_DELTA (benchmarks/window_tolerance.py).
 DEFAULT_TOL = 1e-8
 DEFAULT_TOL_POWER = 1e-9
 SMALL_DELTA = 0.1
-#: Relative duality-gap tolerance where Fx is a small share of D (SIGMA_TIGHT). Fx carries a share
-#: sigma = |Fx sin delta| / D of the dissipation down to 1e-7 in the window at large Bi,
-#: and the interior-point iterate's Fx is wrong by far more than its gap: at 40^2, with
-#: the gap at 1e-9 (Solved), Fx was off by 10.7 % (n = 1/2, Bi = 4096, delta = 1e-6),
-#: 3.2 % (n = 2, Bi = 4096, delta = 1e-3), 0.35 % (n = 1/2, Bi = 4096, delta = 1e-5); at
-#: 1e-11 by 4.6 %, 0.0 %, 0.23 %; 1e-13 is where Clarabel stalls (AlmostSolved at gaps of
-#: ~1e-13, Fx unchanged from 1e-10 to 1e-12 requested). The energy gap cannot see this.
-#: On 45 window points (Bi = 64-4096) it costs 55 % more time than a gap of 1e-9. A level
-#: whose tight solve stalls (InsufficientProgress, NumericalError: mostly the 10^2 and 20^2
-#: Richardson levels, 4 % of points) is re-solved at the plain tolerance (recorded in
-#: grid["clarabel_gap_tol"]) rather than failing the point into a retry at ``paper``.
+#: The duality gap asked for where the probe's sigma = |Fx sin delta| / D < SIGMA_TIGHT:
+#: the iterate's Fx errs by far more than its gap as sigma falls
+#: (benchmarks/window_tolerance.py, benchmarks/tight_stall.py).
 WINDOW_GAP_TOL = 1e-13
-#: The tight gap is asked for only where the probe's dissipation share of Fx,
-#: sigma = |Fx sin delta| / D, is below SIGMA_TIGHT: the interior-point error of Fx grows
-#: as sigma falls. At 40^2, the plain tolerance against the tight solve moved Fx by
-#: 1.5e-7 (sigma = 0.093: n = 1, Bi = 100, delta = 0.05), 0 (0.043), 5.9e-6 (0.015),
-#: 1.1e-5 (2.1e-3), 7.7e-5 (1.8e-3, n = 2), 1.2e-3 (1.9e-5), 2.1e-3 (3.5e-5, n = 2) and
-#: 11 % (5.3e-7). At delta = 0 (U_x = 0) there is no Fx to resolve.
 SIGMA_TIGHT = 1e-2
-#: Past the window's edge, s = alpha_n Bi^(2/(n+1)) delta > S_EDGE (the linear sheath law
-#: (A16) reaches the force-angle plateau at s ~ 4.3), R is at least R_EDGE: the probe then
-#: sees only the thin axial sheath (r_y ~ 1.006 at n = 1/2, Bi = 4096) and R ~ 1.01 forbids
-#: the outer transverse mechanism. At n = 1/2, Bi = 4096, delta = 1.15e-5 (40^2) R = 1.01
-#: gave Fx = -112,190 (with 22 or 44 cells across the sheath), R = 2 -55,774 (-55,389 with
-#: 17 cells), R = 4.13 -56,072. In the default table 13 points (all n = 1/2) had s > 4 and
-#: R < 2.
+#: Past the window's edge (s > S_EDGE) R is at least R_EDGE, so that the outer transverse
+#: mechanism fits; for S_EDGE < s < EDGE_BAND S_EDGE and n >= 1 a preset's radial cells are
+#: multiplied by EDGE_RADIAL (benchmarks/window_edge.py).
 S_EDGE = 4.0
 R_EDGE = 2.0
-#: Just past the edge, S_EDGE < s < EDGE_BAND * S_EDGE and n >= 1, a preset's radial cells
-#: are multiplied by EDGE_RADIAL. There the outer transverse mechanism sets in, and with 40 radial
-#: cells the discrete minimiser yields a spurious outer zone: at n = 1, Bi = 724,
-#: delta = 6.72e-4 (s = 4.4) r_y reached 2.23 at 40 and 60 radial cells whatever the wall
-#: fraction or the azimuthal cells, and 1.15, 1.12, 1.10 at 80, 120, 160. The default's Fx
-#: was -9532 with an error estimate of 54, against -9249, -9153, -9115 on those grids and
-#: -9031 for ``paper``. On 43 points at s = 1-10 (Bi = 128-8192) the default was further from a
-#: 160 x 40 solve than twice its estimate (and 0.3 %) at three, all at s = 4.4-6.1
-#: (docs/validation.md, session 6). With 80 radial cells that point gives -9061 (estimate 188);
-#: on the table's 106 band points at n = 1 and 2 Fx moved by a median 1.5e-4, and by 4-5 % at
-#: the one point of each n that had the spurious zone. At n = 1/2 the finer grids change the
-#: mechanism instead: the yielded zone widens (R 2.6 -> 5), Fx falls by up to 48 %, not
-#: monotonically in s, with error estimates of 20-85 %; neither grid is converged there, and
-#: n < 1 keeps the preset's grid until that is understood.
 EDGE_BAND = 2.0
 EDGE_RADIAL = 2
-#: R is refitted to the production grid's own outer yield radius (R - 1 = MARGIN (r_y - 1),
-#: at least the R_EDGE floor) and the grid re-solved when the probe's R - 1 was more than
-#: SHRINK times that: the probe can see a yielded zone far wider than the thin sheath of the
-#: window, and the cells between the sheath and R are then lost to it. At n = 1, Bi = 362,
-#: delta = 6.72e-4 (s = 2.2) every grid puts the yield surface at r = 1.09, yet the probe set
-#: R = 2.85 (1.52 in another run) and the 40^2 Fx was 13 % (6 %) above its limit: on 40^2,
-#: 64^2 Fx = -2962, -2786 (R = 2.85); on 40^2, 64^2, 96^2 -2697, -2651, -2631 (R = 1.3) and
-#: -2637, -2623, -2617 (R = 1.135).
+#: R is refitted to the production grid's own outer yield radius where the probe's R - 1
+#: was more than SHRINK times too wide (the probe can see a zone wider than the sheath).
 SHRINK = 2.0
-#: Largest energy gap |D + F.U| / D on the finest grid of a certified solution (the
-#: force goal is 3e-3);
-#: a larger gap triggers a re-solve with a tolerance ten times tighter, down to MIN_TOL.
+#: Largest energy gap |D + F.U| / D of a certified solution; a larger one is re-solved with
+#: a tolerance ten times tighter, down to MIN_TOL.
 GAP_TOL = 5e-4
 MIN_TOL = 1e-10
-#: While the yielded zone reaches R, R - 1 is multiplied by GROW, at most MAX_GROW times
-#: (a probe can miss a weakly yielded outer zone: n = 1/2, Bi = 1024, delta = 1e-4 needs
-#: R - 1 grown 81-fold from the probe's estimate).
+#: While the yielded zone reaches R, R - 1 is multiplied by GROW, at most MAX_GROW times.
 GROW = 4.0
 MAX_GROW = 6
 
@@ -191,9 +127,8 @@ def radii(nr: int, R: float, slope: float) -> np.ndarray:
 
 
 def wall_layer(n: float, Bi: float) -> float:
-    """Thickness of the viscous wall layer, min(1, xi_p Bi^(-1/(n+1))) (A9)."""
-    xi_p = (1.0 + 1.0 / n) ** (n / (n + 1.0))
-    return min(1.0, xi_p * Bi ** (-1.0 / (n + 1.0)))
+    """Thickness of the viscous wall layer, min(1, r_p - 1) with r_p of (A9)."""
+    return min(1.0, float(axial_plug_radius_thin_gap(n, Bi)) - 1.0)
 
 
 def wall_fraction(thin: float, ell: float) -> float:
@@ -267,8 +202,7 @@ class _Level:
 
 def dissipation(disc: Discretisation, res: ConicResult, n: float, Bi: float) -> float:
     """D = sum_q a_q (gdot^(n+1) + Bi gdot) of a solve (the dissipation of (A6))."""
-    gd = res.gammadot
-    return float(np.sum(disc.weight * (gd ** (n + 1.0) + Bi * gd)))
+    return float(np.sum(disc.weight * dissipation_density(res.gammadot, n, Bi)))
 
 
 def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
@@ -316,7 +250,9 @@ def settings(resolution: str | int) -> dict:
             "gap_tol": [GAP_TOL, "retry refined"], "inside": "r_y < R",
             "fore_aft": ["delta = pi/2 on theta in [0, pi/2]", FORE_AFT_QUADRATURE],
             "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE, "monotone only",
-                                 "D from F"]}
+                                 "D from F"],
+            "linear_window": [linear_window.S_OVERLAP, linear_window.DELTA_OVERLAP,
+                              linear_window.DEGREE]}
 
 
 def _outer_radius(r_y: np.ndarray) -> float:
@@ -359,9 +295,8 @@ def solve(
     refine
         Iterative refinement of Clarabel's KKT solves (None: the rule of
         :func:`conic_program.solve_program`). A solution whose energy gap exceeds GAP_TOL
-        is re-solved with refinement on and ``tol`` ten times tighter: at n = 2,
-        Bi = 8192, delta = 0.2 (96^2) Clarabel ends AlmostSolved with the energy gap at
-        6.2e-4 for every tolerance from 1e-8 to 1e-10, and at 1.3e-4 with refinement.
+        is re-solved with refinement on and ``tol`` ten times tighter (where Clarabel
+        ends AlmostSolved above GAP_TOL at every tolerance, refinement reaches it).
 
     Returns
     -------
@@ -373,6 +308,8 @@ def solve(
         (of the finest grid) is at most GAP_TOL; it does not certify the
         discretisation error (``Fx_error``, ``Fz_error`` estimate that).
     """
+    if isinstance(resolution, str) and 0.0 < delta < linear_window.overlap_angle(n, Bi):
+        return linear_window.solve(n, Bi, delta, _overlap(n, Bi, resolution, tol, refine))
     t0 = time.perf_counter()
     tol = default_tol(n, delta) if tol is None else float(tol)
     spec = _spec(resolution)
@@ -418,24 +355,33 @@ def solve(
     return sol
 
 
+@functools.lru_cache(maxsize=4)
+def _overlap(n: float, Bi: float, resolution: str, tol: float | None,
+             refine: bool | None) -> CylinderSolution:
+    """The full solve at the overlap angle of :mod:`linear_window`, once per row of a table."""
+    return solve(n, Bi, linear_window.overlap_angle(n, Bi), resolution=resolution, tol=tol,
+                 refine=refine)
+
+
 def richardson(f: np.ndarray) -> tuple[float, float, float]:
     """Extrapolate f = (f_N, f_N/2, f_N/4) from nested grids; return (value, order, error).
 
-    The order p = log2((f_N/4 - f_N/2) / (f_N/2 - f_N)), clipped to ORDER_RANGE, or
-    RICHARDSON_ORDER if the differences do not shrink; the error estimate is the size of
-    the correction. If the sequence is not monotone the coarse levels are not in the
-    asymptotic range and nothing is extrapolated: the value is f_N, the order inf and the
-    error estimate |f_N - f_N/2|. (At delta = 0, n = 2, Bi <= 2^-5, where (A8) is exact,
-    Fz's levels are not monotone at 28 of 141 table points: the extrapolation at order 1.5
-    was off by a median 0.054 % (max 0.89 %), f_N by 0.024 % (max 0.12 %).)
+    Where the differences shrink (the levels are in the asymptotic range) the observed
+    order p = log2((f_N/4 - f_N/2) / (f_N/2 - f_N)) is clipped to ORDER_RANGE for the
+    value, and the error estimate is the correction at the clipped order or at the
+    observed one, whichever is larger (an order never counts for more than was
+    observed). Where the levels are not monotone, or their differences do not shrink,
+    nothing is extrapolated: the value is f_N, the order inf and the error estimate the
+    spread of the three levels.
     """
     d1, d2 = f[0] - f[1], f[1] - f[2]
-    if d1 * d2 < 0.0:
-        return float(f[0]), math.inf, float(abs(d1))
-    ratio = d2 / d1 if d1 != 0.0 else 0.0
-    p = float(np.clip(math.log2(ratio), *ORDER_RANGE)) if ratio > 1.0 else RICHARDSON_ORDER
+    if d1 * d2 <= 0.0 or abs(d2) <= abs(d1):
+        return float(f[0]), math.inf, float(np.ptp(f))
+    observed = math.log2(d2 / d1)
+    p = float(np.clip(observed, *ORDER_RANGE))
     correction = d1 / (2.0**p - 1.0)
-    return float(f[0] + correction), p, float(abs(correction))
+    return (float(f[0] + correction), p,
+            float(abs(d1) / (2.0 ** min(p, observed) - 1.0)))
 
 
 def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _Level,
@@ -447,9 +393,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     error estimate (:func:`richardson`) is recorded in ``grid`` (an order of None: not
     extrapolated). D takes the correction the identity D = -F.U gives it, -U.(F - F_N):
     every level satisfies the identity to its energy gap, so D's levels are a mixture of
-    Fx's and Fz's and have no order of their own (extrapolated on its own, D missed
-    -F.U by up to 3.5e-3 in the sixth default table, and by 1e-3 before the monotone
-    rule)."""
+    Fx's and Fz's and have no order of their own."""
     disc, res, r_y = fine.disc, fine.res, fine.r_y
     F, D = np.array(res.F, dtype=float), fine.D
     grid_extra: dict = {}

@@ -77,25 +77,13 @@ def _interleave(blocks: list[sp.csr_matrix], nq: int) -> sp.csr_matrix:
 
 #: A plain-tolerance solve is stopped as STALLED once its relative duality gap and both
 #: residuals are below STALL_FACTOR times its tolerance and the gap has not halved over the
-#: last STALL_ITERATIONS iterations. Clarabel otherwise creeps on with steps of 1e-3 ... 1e-1
-#: until it gives up and reports AlmostSolved (whose reduced tolerances, a gap of 5e-5 and
-#: residuals of 1e-4, are looser than this): at n = 2, Bi = 0.25, delta = 0.157 (40^2) the
-#: gap reached 3e-7 at iteration 17 and 1.1e-7 at iteration 96; stopped at 21, Fx moved by
-#: 7e-7. In the sixth default table 441 of the 1,639 plain-tolerance points at n = 1/2 and 2
-#: averaged more than 35 iterations per solve (836 s of its 4,568 s).
+#: last STALL_ITERATIONS iterations (Clarabel otherwise creeps on at steps of 1e-3 until it
+#: reports AlmostSolved); benchmarks/tight_stall.py.
 STALL_FACTOR = 100.0
 STALL_ITERATIONS = 4
-#: The window's tight solves (``gap_tol``) at an index n of TIGHT_STALL_GAP, only the
-#: quadratic program n = 1, are stopped the same way once the gap is below
-#: TIGHT_STALL_GAP[n] (and the residuals below STALL_FACTOR times the feasibility
-#: tolerance): at n = 1, Bi = 1000, delta = 1e-3 (40^2) the gap reached
-#: 1.4e-10 at iteration 20, then the primal residual rose to 2e-8 and the steps shrank to
-#: 1e-2, and Clarabel crept to 6e-12 by iteration 109 with Fx unchanged to 1e-7. On 15
-#: window points at n = 1 (Bi = 64, 512, 4096; delta = 1e-6 ... 7.7e-3) the stop moved Fx
-#: by at most 2.4e-6 and took 0.21-0.55 of the time where it acted. The rotated-cone
-#: programs (n = 1/2, 2) are never stopped early: at n = 1/2, Bi = 4096, delta = 1e-6 and
-#: 1.15e-5 Fx still moved by 5e-3 and 1e-2 after the gap stalled
-#: (``python benchmarks/tight_stall.py``; docs/validation.md, session 6).
+#: The window's tight solves of the quadratic program (n = 1) are stopped the same way once
+#: the gap is below TIGHT_STALL_GAP[n]; the rotated-cone programs never are, their Fx still
+#: moves after the gap stalls (benchmarks/tight_stall.py).
 TIGHT_STALL_GAP: dict[float, float] = {1.0: 1e-9}
 STALLED = "Stalled"
 #: Statuses accepted as a solution (Clarabel's, and STALLED).

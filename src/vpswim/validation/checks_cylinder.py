@@ -9,6 +9,7 @@ import numpy as np
 from vpswim.asymptotics.cylinder import A_FZ, BETA_WINDOW, FX_PLASTIC, alpha_n, window_coordinate
 from vpswim.asymptotics.swimmer import burrowing_threshold
 from vpswim.cylinder.axial import plug_radius, transverse_linear_response
+from vpswim.cylinder.linear_window import overlap_angle
 from vpswim.validation.check import (
     BI_PLASTIC,
     Check,
@@ -179,24 +180,45 @@ def window_slope(inp: Inputs) -> list[Check]:
             return claim.compare(limit * claim.paper, rel=0.05, note=note)
 
         out.append(claim.evaluate(check))
-    claim = Claim("cylinder.window_linear_n1", "cylinder", "App. A.2, (A16)",
-                  "n = 1, delta -> 0 at finite Bi: F_x/delta from the table against the exact "
-                  "linear response (Ritz solution, vpswim.cylinder.axial); max relative error "
-                  "over the three largest Bi", 0.0)
+        claim = Claim(f"cylinder.window_linear[n={n:g}]", "cylinder", "App. A.2, (A16)",
+                      "delta -> 0 at finite Bi: the full solve's F_x/delta at the smallest "
+                      "tabulated delta at or above the overlap angle (below it the table holds "
+                      "the linear response itself) against the linear response (Ritz solution, "
+                      "vpswim.cylinder.axial); max relative difference over the three largest "
+                      "Bi", 0.0)
 
-    def linear() -> Check:
-        if 1.0 not in inp.n_values():
-            raise NotChecked("the table has no n = 1")
-        Bi, ratio, delta = _linear_window(inp, 1.0)
-        Bi, ratio, delta = Bi[-3:], ratio[-3:], delta[-3:]
-        exact = np.array([transverse_linear_response(b) for b in Bi])
-        table = -ratio * 9.0 * math.pi * Bi**2  # alpha_1 = 9
-        err = np.abs(table / exact - 1.0)
-        note = ", ".join(f"Bi = {b:.4g}: {e:.2%}" for b, e in zip(Bi, err, strict=True))
-        return claim.verdict(float(err.max()), bool(err.max() <= 0.03), "max rel <= 0.03", note)
+        def linear(n=n, claim=claim) -> Check:
+            Bi, Fx_over_delta, delta = _overlap_points(inp, n)
+            exact = np.array([transverse_linear_response(n, b) for b in Bi])
+            err = np.abs(Fx_over_delta / exact - 1.0)
+            note = ", ".join(f"Bi = {b:.4g} (delta = {d:.3g}): {e:.2%}"
+                             for b, d, e in zip(Bi, delta, err, strict=True))
+            return claim.verdict(float(err.max()), bool(err.max() <= 0.03), "max rel <= 0.03",
+                                 note)
 
-    out.append(claim.evaluate(linear))
+        out.append(claim.evaluate(linear))
     return out
+
+
+def _overlap_points(inp: Inputs, n: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The three largest Bi >= BI_PLASTIC with a tabulated delta in [delta_c, 2.5 delta_c]
+    (delta_c of :func:`vpswim.cylinder.linear_window.overlap_angle`): Bi, Fx/delta there
+    (the smallest such delta) and delta."""
+    ds = inp.need_table()
+    i = inp.n_index(n)
+    delta = np.asarray(ds["delta"].values, float)
+    found = []
+    for j, b in enumerate(ds["Bi"].values):
+        d_c = overlap_angle(n, float(b))
+        k = np.nonzero((delta >= d_c) & (delta <= 2.5 * d_c))[0]
+        if b >= BI_PLASTIC and k.size:
+            found.append((float(b), float(ds["Fx"].values[i, j, k[0]]) / delta[k[0]],
+                          delta[k[0]]))
+    if len(found) < 3:
+        raise NotChecked(f"fewer than three Bi >= {BI_PLASTIC:g} with a tabulated delta in "
+                         "[delta_c, 2.5 delta_c]")
+    Bi, ratio, d = (np.array(col) for col in zip(*found[-3:], strict=True))
+    return Bi, ratio, d
 
 
 def _linear_window(inp: Inputs, n: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

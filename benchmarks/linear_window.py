@@ -1,0 +1,79 @@
+"""The deep window's linear response and its error bar (vpswim.cylinder.linear_window).
+
+For each (n, Bi) it solves the full problem (conic, the given preset) at delta_c, 2 delta_c
+and 4 delta_c (delta_c = linear_window.overlap_angle), where the O(delta^2) departure from
+Fx = delta L(n, Bi) is resolved, and prints:
+
+* the departures d(k) = Fx / (delta L) - 1 and the observed order of their growth,
+  log2((d4 - d2) / (d2 - d1)) (2 where the correction is quadratic, as the error bar
+  assumes; differences cancel the full solve's own systematic error);
+* the correction M delta^2 fitted from those differences, and at the table's first angle
+  below delta_c (delta_c / 2.26, the window grid's ratio) the effectivity
+  |M delta^2| / (relative error bar): at most 1 where the bar holds. The bar is built from
+  d(1) and the full solve's estimate alone, so the fit is an independent check of it.
+
+Writes results/benchmarks/linear_window.json. ``python benchmarks/linear_window.py
+[--resolution default] [--quick]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from pathlib import Path
+
+from vpswim.cylinder import conic, linear_window
+from vpswim.cylinder.axial import transverse_linear_response
+
+OUT = Path("results/benchmarks/linear_window.json")
+GRID_RATIO = 2.26  # the default window grid's ratio of neighbouring angles (config.yaml)
+
+
+def measure(n: float, Bi: float, resolution: str) -> dict:
+    """Departures at delta_c, 2 delta_c, 4 delta_c and the bar's effectivity below delta_c."""
+    t0 = time.perf_counter()
+    L = transverse_linear_response(n, Bi)
+    d_c = linear_window.overlap_angle(n, Bi)
+    sols = [conic.solve(n, Bi, k * d_c, resolution=resolution) for k in (1.0, 2.0, 4.0)]
+    dep = [s.Fx / (s.delta * L) - 1.0 for s in sols]
+    d21, d42 = dep[1] - dep[0], dep[2] - dep[1]
+    order = math.log2(d42 / d21) if d21 * d42 > 0 else math.nan
+    M = d21 / (3.0 * d_c**2)  # d(delta) = c + M delta^2: d(2 d_c) - d(d_c) = 3 M d_c^2
+    delta = d_c / GRID_RATIO
+    below = linear_window.solve(n, Bi, delta, sols[0])
+    bar = below.Fx_error / abs(below.Fx)
+    return {"n": n, "Bi": Bi, "delta_c": d_c, "departures": dep, "order": order,
+            "fitted_correction": abs(M) * delta**2, "bar": bar,
+            "effectivity": abs(M) * delta**2 / bar, "full_Fx_error": sols[0].Fx_error,
+            "converged": all(s.converged for s in sols), "seconds": time.perf_counter() - t0}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--resolution", default="default")
+    parser.add_argument("--quick", action="store_true", help="Bi = 16 only")
+    args = parser.parse_args()
+    Bis = (16.0,) if args.quick else (1.0, 16.0, 256.0, 4096.0)
+    rows = []
+    print(f"{'n':>4} {'Bi':>6} {'delta_c':>9} {'d(1)':>9} {'d(2)':>9} {'d(4)':>9} "
+          f"{'order':>6} {'|M d^2|':>9} {'bar':>9} {'eff':>6} {'s':>5}")
+    for n in (0.5, 1.0, 2.0):
+        for Bi in Bis:
+            r = measure(n, Bi, args.resolution)
+            rows.append(r)
+            d = r["departures"]
+            print(f"{n:4g} {Bi:6g} {r['delta_c']:9.3e} {d[0]:+9.2e} {d[1]:+9.2e} {d[2]:+9.2e} "
+                  f"{r['order']:6.2f} {r['fitted_correction']:9.2e} {r['bar']:9.2e} "
+                  f"{r['effectivity']:6.3f} {r['seconds']:5.0f}", flush=True)
+    held = sum(r["effectivity"] <= 1.0 for r in rows)
+    print(f"bar holds (effectivity <= 1) at {held} of {len(rows)} rows; "
+          f"max effectivity {max(r['effectivity'] for r in rows):.3f}")
+    OUT.parent.mkdir(parents=True, exist_ok=True)
+    OUT.write_text(json.dumps({"resolution": args.resolution, "rows": rows}, indent=1))
+    print(f"wrote {OUT}")
+
+
+if __name__ == "__main__":
+    main()
