@@ -8,7 +8,8 @@ its default and paper presets agree to 0.03 % at n = 1/2, Bi = 32, delta = 1.42)
 ``default`` with each thin-layer wall fraction of ``--walls`` (``conic.WALL_FRACTION`` is
 the default's), and prints |dFz|/|Fz|, |dFx|/|Fx|, conic's own F_z error estimate and the
 CPU seconds; then, per wall fraction, the median and largest errors and the count above
-``--goal``::
+``--goal``, also written to results/benchmarks/axial_near_perpendicular.json. It measures
+``conic.WALL_FRACTION`` (docs/solver.md)::
 
     python benchmarks/axial_near_perpendicular.py --walls 0.3,0.45
 """
@@ -21,6 +22,7 @@ import time
 
 import numpy as np
 import yaml
+from _output import write_result
 
 from vpswim.cylinder import conic, solve_cylinder
 from vpswim.workflow_config import check_config, delta_values
@@ -53,6 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'n':>4} {'Bi':>8} {'delta':>6} | ALG2 Fz       cpu | "
           + " | ".join(f"wall {w:g}: dFz % dFx % est % cpu" for w in walls), flush=True)
     errs: dict[float, list[tuple[float, float]]] = {w: [] for w in walls}
+    rows = []
     for n in ns:
         for Bi in (2.0 ** int(k) for k in args.log2_bi.split(",")):
             for delta in deltas:
@@ -66,13 +69,21 @@ def main(argv: list[str] | None = None) -> int:
                     ez, ex = abs(sol.Fz / ref.Fz - 1.0), abs(sol.Fx / ref.Fx - 1.0)
                     errs[w].append((ez, ex))
                     est = abs(sol.Fz_error / sol.Fz)
+                    rows.append({"n": n, "Bi": Bi, "delta": delta, "wall": w, "dFz": ez,
+                                 "dFx": ex, "Fz_estimate": est, "cpu": cpu})
                     row += f" {ez * 100:9.3f} {ex * 100:5.3f} {est * 100:5.2f} {cpu:4.1f} |"
                 print(row, flush=True)
+    summary = []
     for w in walls:
         e = np.array(errs[w])
         print(f"wall {w:g}: {len(e)} points; Fz median {np.median(e[:, 0]):.3%}, max "
               f"{e[:, 0].max():.3%}, above goal {(e[:, 0] > args.goal).sum()}; Fx median "
               f"{np.median(e[:, 1]):.3%}, max {e[:, 1].max():.3%}")
+        summary.append({"wall": w, "points": len(e), "Fz_median": float(np.median(e[:, 0])),
+                        "Fz_max": float(e[:, 0].max()),
+                        "above_goal": int((e[:, 0] > args.goal).sum()),
+                        "Fx_median": float(np.median(e[:, 1])), "Fx_max": float(e[:, 1].max())})
+    write_result(__file__, {"goal": args.goal, "per_wall": summary, "points": rows})
     return 0
 
 

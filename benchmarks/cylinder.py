@@ -1,4 +1,4 @@
-"""Benchmark the cylinder solvers over the fixed case set of issue 3.
+"""Benchmark the cylinder solvers over a fixed case set (CASES) or a sample of the table.
 
 Usage::
 
@@ -17,7 +17,8 @@ interpreter with vpswim imported), the one-time warm-up of that process and the
 relative change of
 (Fx, Fz) when the resolution is doubled. With two or more methods it also
 prints, per case, the time ratio and the relative force difference of each
-method against the first, and the median and total time ratios.
+method against the first, and the median and total time ratios. Everything goes to
+results/benchmarks/cylinder.json.
 
 The warm-up is a ``coarse`` solve of WARMUP by the same method, run in the worker
 before the timed solve and reported apart from it: it pays the lazy imports and
@@ -38,11 +39,13 @@ import sys
 import time
 
 import yaml
+from _output import write_result
 
 from vpswim.cylinder import METHODS, solve_cylinder
 from vpswim.workflow_config import check_config, points
 
-#: name -> (n, Bi, delta)
+#: The case set: name -> (n, Bi, delta); weighted to what is slow for ALG2 (large Bi,
+#: delta = pi/2, the window).
 CASES: dict[str, tuple[float, float, float]] = {
     "n1_Bi10_perp": (1.0, 10.0, math.pi / 2),
     "n1_Bi100_perp": (1.0, 100.0, math.pi / 2),
@@ -124,6 +127,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'case':24s} {'method':6s} {'iters':>6s} {'sec':>8s} {'Fx':>14s} {'Fz':>14s} "
           f"{'gap':>8s} {'MB':>7s} {'warm s':>6s} {'dF(2x)':>8s} conv", flush=True)
     times: dict[str, list[float]] = {m: [] for m in methods}
+    rows, ratios_out = [], {}
     results: dict[str, dict[str, dict]] = {}
     for name in cases:
         results[name] = {}
@@ -132,6 +136,11 @@ def main(argv: list[str] | None = None) -> int:
             sol = out["sol"]
             change = rel_change(sol, run(method, case_set[name], fine)["sol"]) if fine else math.nan
             times[method].append(out["seconds"])
+            rows.append({"case": name, "point": list(case_set[name]), "method": method,
+                         "iterations": sol.iterations, "seconds": out["seconds"],
+                         "Fx": sol.Fx, "Fz": sol.Fz, "energy_gap": sol.energy_gap,
+                         "peak_MB": out["peak_MB"], "warmup": out["warmup"],
+                         "dF_doubled": change, "converged": bool(sol.converged)})
             results[name][method] = out
             print(f"{name:24s} {method:6s} {sol.iterations:6d} {out['seconds']:8.2f} "
                   f"{sol.Fx:14.7g} {sol.Fz:14.7g} {sol.energy_gap:8.1e} {out['peak_MB']:7.1f} "
@@ -144,8 +153,13 @@ def main(argv: list[str] | None = None) -> int:
                   f"{rel_change(a['sol'], b['sol']):.2e}", flush=True)
     for method in methods[1:]:
         ratios = [b / a for a, b in zip(times[methods[0]], times[method], strict=True)]
+        ratios_out[f"{method}/{methods[0]}"] = {
+            "median": statistics.median(ratios),
+            "total": sum(times[method]) / sum(times[methods[0]])}
         print(f"# {method}/{methods[0]}: median time ratio {statistics.median(ratios):.3g}, "
               f"total {sum(times[method]) / sum(times[methods[0]]):.3g}", flush=True)
+    write_result(__file__, {"resolution": resolution, "doubled": fine, "methods": methods,
+                            "time_ratios": ratios_out, "rows": rows})
     return 0
 
 

@@ -11,11 +11,12 @@ the total CPU time per resolution. The reference's own Richardson correction is 
 as ``ref_est`` (an upper bound of its error if it is converging).
 
 ``--extra NAME=K`` adds a candidate preset: the ``default`` preset with K x K cells.
-Results are appended to ``--out`` (JSON lines), and points already there are not solved
-again, so an interrupted run resumes::
+Each point's solves are appended to ``--points`` (JSON lines), and points already there
+are not solved again, so an interrupted run resumes; the summary goes to
+results/benchmarks/preset_accuracy.json::
 
     python benchmarks/preset_accuracy.py --extra r32=32,r48=48 \\
-        --resolutions r32,default,r48,paper --out results/benchmarks/preset_accuracy.jsonl
+        --resolutions r32,default,r48,paper
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from _output import write_result
 
 from vpswim.cylinder import conic, solve_cylinder
 from vpswim.workflow_config import check_config, delta_values
@@ -75,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--resolutions", default="default,paper")
     p.add_argument("--extra", default="", help="NAME=K,...: the default preset with K x K cells")
     p.add_argument("--goal", type=float, default=3e-3)
-    p.add_argument("--out", default="results/benchmarks/preset_accuracy.jsonl")
+    p.add_argument("--points", default="results/benchmarks/preset_accuracy.points.jsonl")
     args = p.parse_args(argv)
     for item in filter(None, args.extra.split(",")):
         name, k = item.split("=")
@@ -84,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
         config = check_config(yaml.safe_load(fh))
     resolutions = args.resolutions.split(",")
     ref = resolutions[-1]
-    out = Path(args.out)
+    out = Path(args.points)
     out.parent.mkdir(parents=True, exist_ok=True)
     done = {}
     if out.is_file():
@@ -111,10 +113,12 @@ def main(argv: list[str] | None = None) -> int:
               + f" | {errors(rec, ref, ref)[2] * 100:7.3f}  "
               + " ".join(f"{rec[r]['cpu']:.1f}" for r in resolutions) + flag, flush=True)
     print(f"\n{len(records)} points; reference {ref!r}; goal {args.goal:.1%}")
+    summary = {}
     for r in resolutions:
         cpu = sum(rec[r]["cpu"] for rec in records)
         if r == ref:
             print(f"{r:>8}: cpu {cpu:.0f} s")
+            summary[r] = {"cpu": cpu}
             continue
         e = np.array([errors(rec, r, ref) for rec in records])
         worst = records[int(np.argmax(e[:, 0]))]
@@ -122,6 +126,11 @@ def main(argv: list[str] | None = None) -> int:
               f"(n={worst['n']:g}, Bi={worst['Bi']:g}, delta={worst['delta']:.3g}); "
               f"above goal {(e[:, 0] > args.goal).sum()}/{len(e)}; Fz/|F| max {e[:, 1].max():.3%};"
               f" cpu {cpu:.0f} s")
+        summary[r] = {"Fx_median": float(np.median(e[:, 0])), "Fx_max": float(e[:, 0].max()),
+                      "above_goal": int((e[:, 0] > args.goal).sum()), "points": len(e),
+                      "Fz_over_F_max": float(e[:, 1].max()), "cpu": cpu}
+    write_result(__file__, {"reference": ref, "goal": args.goal, "per_resolution": summary,
+                            "points": records})
     return 0
 
 

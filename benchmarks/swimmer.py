@@ -1,4 +1,4 @@
-"""Benchmark of the swimmer solver (issue 2): one W_s solve and a 3 n x 7 B_s x 200 a sweep.
+"""Benchmark of the swimmer solver: one W_s solve and a 3 n x 7 B_s x 200 a sweep.
 
 Run ``python benchmarks/swimmer.py [--table results/table.nc]``. The force laws
 timed: an analytic callable with the structure of §2.1 (the reorientation window
@@ -6,7 +6,8 @@ timed: an analytic callable with the structure of §2.1 (the reorientation windo
 :class:`vpswim.table.ForceTable` interpolating a synthetic table built from the same
 law (``tests/synthetic.py``), and, with ``--table``, a ForceTable over a force table
 the workflow built.
-Goals on a 2-core machine: one solve <= 5 ms, the sweep <= 30 s.
+Goals on a 2-core machine: one solve <= 5 ms, the sweep <= 30 s. The timings go to
+results/benchmarks/swimmer.json.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
+from _output import write_result  # noqa: E402
 from synthetic import synthetic_forces, synthetic_table  # noqa: E402
 
 from vpswim.swimmer import sweep, swim  # noqa: E402
@@ -63,6 +65,7 @@ def main() -> None:
     }
     if args.table:
         laws["ForceTable (--table)"] = ForceTable.from_netcdf(args.table)
+    rows = []
     for name, law in laws.items():
         t_one, cpu_one, W = time_one_solve(law)
         t_sweep, cpu, ok = time_sweep(law)
@@ -70,6 +73,10 @@ def main() -> None:
               f"(medians; W_s = {W:.6f})")
         print(f"{name:30s} sweep 3 n x 7 B_s x 200 a: {t_sweep:6.2f} s wall, {cpu:6.2f} s CPU "
               f"({'all converged' if ok else 'NOT all converged'})")
+        rows.append({"law": name, "one_solve_wall_s": t_one, "one_solve_cpu_s": cpu_one,
+                     "W_s": W, "sweep_wall_s": t_sweep, "sweep_cpu_s": cpu,
+                     "sweep_converged": ok})
+    write_result(__file__, {"laws": rows})
 
 
 if __name__ == "__main__":

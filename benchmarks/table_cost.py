@@ -6,7 +6,8 @@ Draws a stratified random sample of the (n, Bi, delta) points of a workflow conf
 seconds, the certified fraction, the solver's error estimates, and the projected
 wall time of the whole table on ``--cores`` cores. With ``--cached`` it solves nothing
 and summarises instead the points a (partial) workflow run has cached in
-``results/points/<method>-<resolution>/`` (their recorded solve times and errors).
+``results/points/<method>-<resolution>/`` (their recorded solve times and errors). The
+summary goes to results/benchmarks/table_cost.json.
 
     python benchmarks/table_cost.py --sample 40 [--config config.yaml] [--seed 0]
     python benchmarks/table_cost.py --cached [--config config.yaml]
@@ -21,6 +22,7 @@ import time
 
 import numpy as np
 import yaml
+from _output import write_result
 
 from vpswim.io import read_netcdf
 from vpswim.workflow_config import check_config, point_path, points, solve_point
@@ -39,7 +41,8 @@ def main() -> None:
         config = check_config(yaml.safe_load(fh))
     pts = points(config)
     if args.cached:
-        summarise_cache(config, args.config, pts, args.cores)
+        write_result(__file__, {"cached": True, **summarise_cache(config, args.config, pts,
+                                                                  args.cores)})
         return
     rng = random.Random(args.seed)
     # stratify by n so each index is represented equally
@@ -63,12 +66,14 @@ def main() -> None:
         errs.append(err)
         print(f"{n:4g} {Bi:10.4g} {delta:10.3g} {dt:7.2f} {int(sol.converged):4d} "
               f"{sol.energy_gap:8.1e} {err:8.1e}  {sol.reason[:60]}", flush=True)
-    summary(secs, conv, errs, len(pts), args.cores)
+    total = summary(secs, conv, errs, len(pts), args.cores)
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"peak RSS {rss:.0f} MB")
+    write_result(__file__, {"cached": False, "sample": len(sample), "seed": args.seed,
+                            "peak_MB": rss, **total})
 
 
-def summarise_cache(config: dict, name: str, pts: list, cores: int) -> None:
+def summarise_cache(config: dict, name: str, pts: list, cores: int) -> dict:
     """Per-n and overall statistics of the points cached by the workflow's solve rule."""
     method, resolution = config["method"], config["resolution"]
     by_n: dict[float, tuple[list, list, list]] = {}
@@ -85,14 +90,21 @@ def summarise_cache(config: dict, name: str, pts: list, cores: int) -> None:
         errs.append(err)
     print(f"# {name}: {len(pts)} points, method {method}, "
           f"resolution {resolution}; cached: {sum(len(v[0]) for v in by_n.values())}")
+    per_n = []
     for n, (secs, conv, errs) in sorted(by_n.items()):
         print(f"n = {n:g}: {len(secs)} points, mean {np.mean(secs):.2f} s (median "
               f"{np.median(secs):.2f}, max {max(secs):.1f}); certified {sum(conv)}; error "
               f"estimate median {np.nanmedian(errs):.1e}, max {np.nanmax(errs):.1e}")
-    summary(*(sum((v[k] for v in by_n.values()), []) for k in range(3)), len(pts), cores)
+        per_n.append({"n": n, "points": len(secs), "mean_s": float(np.mean(secs)),
+                      "median_s": float(np.median(secs)), "max_s": max(secs),
+                      "certified": sum(conv), "error_median": float(np.nanmedian(errs)),
+                      "error_max": float(np.nanmax(errs))})
+    total = summary(*(sum((v[k] for v in by_n.values()), []) for k in range(3)), len(pts),
+                    cores)
+    return {"per_n": per_n, **total}
 
 
-def summary(secs: list, conv: list, errs: list, n_points: int, cores: int) -> None:
+def summary(secs: list, conv: list, errs: list, n_points: int, cores: int) -> dict:
     """Mean cost, certified fraction, error estimates and the projected table wall time."""
     mean = float(np.mean(secs))
     total_h = mean * n_points / cores / 3600
@@ -102,6 +114,11 @@ def summary(secs: list, conv: list, errs: list, n_points: int, cores: int) -> No
           f"{np.nanmedian(errs):.1e}, max {np.nanmax(errs):.1e}, above 0.3 %: "
           f"{int(np.sum(errs > 3e-3))}")
     print(f"projected table: {n_points} points x {mean:.2f} s / {cores} cores = {total_h:.2f} h")
+    return {"points": len(secs), "mean_s": mean, "median_s": float(np.median(secs)),
+            "sum_s": float(np.sum(secs)), "certified": int(sum(conv)),
+            "error_median": float(np.nanmedian(errs)), "error_max": float(np.nanmax(errs)),
+            "above_0.3%": int(np.sum(errs > 3e-3)), "table_points": n_points, "cores": cores,
+            "projected_hours": total_h}
 
 
 if __name__ == "__main__":

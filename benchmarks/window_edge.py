@@ -11,8 +11,9 @@ then a plain ``--ref`` grid (radial x azimuthal cells) on the solution's outer r
 the duality gap driven to ``conic.WINDOW_GAP_TOL``. It prints per point s, R, Fx, the error
 estimate and the difference from the reference (both relative to |F|), and flags the points
 where the difference exceeds twice the estimate and 0.3 %. The reference has its own
-azimuthal error (0.1-0.5 % at 40 cells), so a flag is evidence, not proof. This is the
-measurement behind ``conic.EDGE_BAND`` (docs/validation.md, session 6).
+azimuthal error (0.1-0.5 % at 40 cells), so a flag is evidence, not proof. The points and
+the count go to results/benchmarks/window_edge.json. It measures ``conic.EDGE_BAND`` and
+``conic.EDGE_RADIAL`` (docs/solver.md).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ import time
 from pathlib import Path
 
 import yaml
+from _output import write_result
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic
@@ -49,6 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'n':>4} {'Bi':>7} {'delta':>9} {'s':>5} {'R':>5} {'Fx':>11} {'estimate':>8} "
           f"{'ref Fx':>11} {'diff':>9} {'sec':>5}")
     flagged, total = 0, 0
+    rows = []
     for n in args.n:
         for Bi in (2.0**k for k in args.log2_bi):
             for delta in deltas:
@@ -67,11 +70,16 @@ def main(argv: list[str] | None = None) -> int:
                 diff = (sol.Fx - float(ref.F[0])) / F
                 flag = abs(diff) > max(2.0 * estimate, 3e-3)
                 flagged, total = flagged + flag, total + 1
+                rows.append({"n": n, "Bi": Bi, "delta": delta, "s": s, "R": sol.grid["R"],
+                             "Fx": sol.Fx, "estimate": estimate, "ref_Fx": float(ref.F[0]),
+                             "diff": diff, "flag": bool(flag)})
                 print(f"{n:4g} {Bi:7.1f} {delta:9.3g} {s:5.2f} {sol.grid['R']:5.2f} "
                       f"{sol.Fx:11.6g} {estimate:8.1e} {float(ref.F[0]):11.6g} {diff:+9.1e} "
                       f"{time.perf_counter() - t0:5.1f}{'  FLAG' if flag else ''}", flush=True)
     print(f"{flagged} of {total} points differ from the {args.ref} reference by more than "
           "twice their estimate and 0.3 %")
+    write_result(__file__, {"reference": args.ref, "flagged": flagged, "points": total,
+                            "rows": rows})
     return 0
 
 

@@ -11,9 +11,10 @@ on the stored outer radius R and solves it at the plain tolerance and with the d
 driven to ``conic.WINDOW_GAP_TOL``, each without and with iterative refinement in the
 first attempt. Per point it prints sigma = |Fx sin delta| / D, each solve's status,
 accepted gap and iterations, and the relative move of Fx from the refined tight solve;
-then each variant's total seconds and iterations.
-This is the measurement behind ``conic.SIGMA_TIGHT`` and the refinement rule of
-``conic_program.solve_program`` (docs/validation.md).
+then each variant's total seconds and iterations; all of it goes to
+results/benchmarks/window_tolerance.json. It measures ``conic.SIGMA_TIGHT``,
+``conic.WINDOW_GAP_TOL`` and the refinement rule of ``conic_program.solve_program``
+(docs/solver.md).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import time
 from pathlib import Path
 
 import netCDF4
+from _output import write_result
 
 from vpswim.cylinder import conic
 from vpswim.cylinder.conic_program import solve_program
@@ -61,6 +63,7 @@ def main(argv: list[str] | None = None) -> int:
                 "tight": (conic.WINDOW_GAP_TOL, False),
                 "tight+refine": (conic.WINDOW_GAP_TOL, True)}
     totals = {name: [0.0, 0, 0] for name in variants}  # seconds, iterations, reached the gap
+    rows = []
     print(f"# n = {n}, {len(chosen)} of {len(found)} points, {spec['nr']}^2, tol {tol:.0e}")
     for Bi, delta, R in chosen:
         U = (math.sin(delta), math.cos(delta))
@@ -80,9 +83,15 @@ def main(argv: list[str] | None = None) -> int:
                           for k in ("plain", "plain+refine", "tight"))
         print(f"Bi {Bi:9.4g} delta {delta:8.2e} sigma {sigma:7.1e} | {cols} | dFx: {moves}",
               flush=True)
+        rows.append({"Bi": Bi, "delta": delta, "R": R, "sigma": sigma, **{
+            k: {"status": r.status, "gap_tol": r.gap_tol, "iterations": r.iterations,
+                "dFx": abs(r.F[0] / ref.F[0] - 1.0)} for k, r in res.items()}})
     for name, (seconds, iterations, reached) in totals.items():
         print(f"# {name:12s}: {seconds:7.2f} s, {iterations} iterations, "
               f"reached the tight gap on {reached} of {len(chosen)}")
+    write_result(__file__, {"n": n, "tol": tol, "totals": {
+        k: {"seconds": s, "iterations": i, "reached_tight_gap": r}
+        for k, (s, i, r) in totals.items()}, "points": rows})
     return 0
 
 

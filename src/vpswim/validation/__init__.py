@@ -1,4 +1,4 @@
-"""The paper's quantitative claims as checks (issue 6): force table and swimmer sweeps in,
+"""The paper's quantitative claims as checks: force table and swimmer sweeps in,
 a list of :class:`Check` out, rendered as Markdown and CSV (``results/validation.*``).
 
 Groups: ``cylinder`` (§2.1, App. A: the force table against exact and asymptotic
