@@ -1,12 +1,14 @@
-"""Vectorised monotone piecewise-cubic (PCHIP) interpolation for :class:`ForceTable`.
+"""Vectorised monotone piecewise-cubic (PCHIP) interpolation for the force table.
 
 The slopes are scipy's (Fritsch-Carlson/Butland, the same as
 :class:`scipy.interpolate.PchipInterpolator`, to rounding), but the evaluation does what
 scipy's does not: :func:`pchip_eval` reads each query in its own column (a different Bi
 row of the table per query and stencil point), and :func:`local_pchip` interpolates each
-query through its own four node values (the row values just read). With scipy the
+query through its own four node values (the row values just read), as
+:class:`~vpswim.table.forcetable.ForceTable` needs. With scipy the
 first would evaluate every column at every query and the second would build one
-interpolator per query; ``python benchmarks/pchip.py`` measures both against this module.
+interpolator per query. ``python benchmarks/pchip.py`` measures that route: equal to 1e-14,
+and 400 to 1000 times slower for 100 to 10,000 queries.
 """
 
 from __future__ import annotations
