@@ -12,22 +12,21 @@ Fx = delta L(n, Bi) is resolved, and prints:
   |M delta^2| / (relative error bar): at most 1 where the bar holds. The bar is built from
   d(1) and the full solve's estimate alone, so the fit is an independent check of it.
 
-Writes results/benchmarks/linear_window.json. ``python benchmarks/linear_window.py
-[--resolution default] [--quick]``.
+Writes results/benchmarks/linear_window.json (benchmarks/_output.py).
+``python benchmarks/linear_window.py [--resolution default] [--quick]``.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import time
-from pathlib import Path
+
+from _output import write_result
 
 from vpswim.cylinder import conic, linear_window
 from vpswim.cylinder.axial import transverse_linear_response
 
-OUT = Path("results/benchmarks/linear_window.json")
 GRID_RATIO = 2.26  # the default window grid's ratio of neighbouring angles (config.yaml)
 
 
@@ -70,9 +69,7 @@ def main() -> None:
     held = sum(r["effectivity"] <= 1.0 for r in rows)
     print(f"bar holds (effectivity <= 1) at {held} of {len(rows)} rows; "
           f"max effectivity {max(r['effectivity'] for r in rows):.3f}")
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps({"resolution": args.resolution, "rows": rows}, indent=1))
-    print(f"wrote {OUT}")
+    write_result(__file__, {"resolution": args.resolution, "rows": rows})
 
 
 if __name__ == "__main__":

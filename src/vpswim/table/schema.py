@@ -13,9 +13,7 @@ import numpy as np
 import xarray as xr
 
 from vpswim._checks import ParameterError
-
-#: Azimuths of the yield-radius samples; theta = 0 is the +x direction.
-THETA_Y = np.linspace(0.0, np.pi, 33)
+from vpswim.cylinder.yield_surface import THETA_TABLE as THETA_Y  # theta = 0 is +x
 
 GRID = ("n", "Bi", "delta")
 #: name -> (dims, long_name, units): the schema of docs/architecture.md.
