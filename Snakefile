@@ -55,6 +55,7 @@ localrules:
 include: "workflow/rules/table.smk"
 include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/optimise.smk"
 
 
 # The validation report (results/validation.md, .csv) appends itself to TARGETS.

@@ -82,3 +82,11 @@ sweeps:                # swimmer sweeps; the names are the figures' data keys sw
     n: [1]
     B_s: [5, 50, 1000]
     a: {log: {min: 1.0e-3, max: 0.5, count: 30}, linear: {min: 0.01, max: 0.3, count: 30}, extra: [0.12]}
+
+optimise:              # figure 10: the most efficient symmetric gait per (n, B_s) (beyond the paper)
+  n: [0.5, 1, 2]
+  B_s: [1.0e-2, 1.0e-1, 1, 10, 100, 1000]
+  modes: 8                     # odd harmonics of X = a sum b_j sin(2 pi (2j-1) zeta)
+  min_curvature_radius: 2      # smallest radius of curvature, in filament radii
+  wavelength_over_radius: 40   # lambda / R (figure 6)
+  shapes_B_s: [1.0e-2, 1, 100, 1000]

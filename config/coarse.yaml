@@ -43,3 +43,8 @@ sweeps:
     n: [1]
     B_s: [5, 50, 1000]
     a: {log: {min: 1.0e-2, max: 0.5, count: 5}}
+
+optimise:              # one cheap job: figure 10 and the optimiser end to end
+  n: [1]
+  B_s: [1000]
+  modes: 2

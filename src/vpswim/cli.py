@@ -1,4 +1,4 @@
-"""The ``vpswim`` command: ``vpswim swim`` and ``vpswim cylinder``.
+"""The ``vpswim`` command: ``vpswim swim``, ``vpswim cylinder`` and ``vpswim optimise``.
 
 Bad input exits with status 2 and one line naming the argument and its
 allowed range; ``--json`` prints one JSON object on one line.
@@ -47,7 +47,22 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--tol", type=float, default=None, help="convergence tolerance")
     c.add_argument("--json", action="store_true", help="one JSON object on one line")
     c.add_argument("--fields", default=None, help="write the fields to this NetCDF file")
+    _add_optimise(sub)
     return p
+
+
+def _add_optimise(sub) -> None:
+    o = sub.add_parser("optimise", help="the most efficient symmetric gait at (n, B_s)")
+    o.add_argument("--n", type=float, required=True, help="power-law index, > 0")
+    o.add_argument("--Bs", type=float, required=True, help="swimmer Bingham number (2.11), >= 0")
+    o.add_argument("--modes", type=int, default=8, help="odd harmonics M, 1..32")
+    o.add_argument("--min-curvature-radius", type=float, default=2.0,
+                   help="smallest radius of curvature / filament radius, >= 0 (0: none)")
+    o.add_argument("--wavelength-over-radius", type=float, default=40.0,
+                   help="lambda / R, the scale of the curvature bound (figure 6: 40)")
+    o.add_argument("--forces", default="default",
+                   help="default (results/table.nc) | PATH.nc | newtonian")
+    o.add_argument("--json", action="store_true", help="one JSON object on one line")
 
 
 def _force_law(spec: str, n: float, B_s: float):
@@ -116,6 +131,30 @@ def _cylinder(args: argparse.Namespace) -> dict:
     return sol.summary()
 
 
+def _optimise(args: argparse.Namespace) -> dict:
+    from vpswim.optimise import optimise
+
+    n = require_range("--n", args.n, 0.0, None, lo_open=True)
+    B_s = require_range("--Bs", args.Bs, 0.0)
+    modes = require_range("--modes", args.modes, 1.0, 32.0)
+    rho = require_range("--min-curvature-radius", args.min_curvature_radius, 0.0, 1e3)
+    lam = require_range("--wavelength-over-radius", args.wavelength_over_radius, 1.0,
+                        lo_open=True)
+    law = _force_law("results/table.nc" if args.forces == "default" else args.forces, n, B_s)
+    opt = optimise(n, B_s, law, modes=int(modes), rho=rho, wavelength_over_radius=lam,
+                   progress=lambda line: print(line, file=sys.stderr, flush=True))
+    out = {"eta": opt.eta, "a": opt.a, "W_s": opt.W_s, "P": opt.P, "Q": opt.Q,
+           "coefficients": [float(b) for b in opt.coefficients],
+           "min_curvature_radius": opt.min_radius, "converged": opt.converged,
+           "solves": opt.solves, "spread": opt.spread, "roots": opt.roots,
+           "seconds": opt.seconds}
+    for name, (a, eta, _) in opt.paper.items():
+        out[f"{name}_a"], out[f"{name}_eta"] = a, eta
+    out["margin"] = opt.margin
+    out["margin_feasible"] = opt.margin_feasible
+    return out
+
+
 def _print(result: dict, as_json: bool) -> None:
     if as_json:
         print(json.dumps(_finite(result), separators=(",", ":"), allow_nan=False, default=str))
@@ -141,7 +180,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     try:
         args = _parser().parse_args(argv)
-        result = _swim(args) if args.command == "swim" else _cylinder(args)
+        result = {"swim": _swim, "cylinder": _cylinder, "optimise": _optimise}[args.command](args)
     except ParameterError as exc:
         print(f"vpswim: error: {exc}", file=sys.stderr)
         return 2

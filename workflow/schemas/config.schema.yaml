@@ -174,3 +174,53 @@ properties:
     type: object
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_.-]*$"}
     additionalProperties: {$ref: "#/$defs/sweep"}
+
+  optimise:
+    description: >
+      The most efficient symmetric Fourier gait per (n, B_s) (vpswim.optimise), one job each,
+      written to results/optimise/n<n>_Bs<B_s>.nc; figure 10 draws them. Omit to skip.
+      (Every number here also rejects NaN: "not" a number in the empty range (0, 0).)
+    type: object
+    additionalProperties: false
+    required: [n, B_s]
+    properties:
+      n:
+        description: Power-law indices n, each a row of grid.n.
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0.2, maximum: 3,
+                not: {exclusiveMinimum: 0, exclusiveMaximum: 0}}
+      B_s:
+        description: Swimmer Bingham numbers B_s (2.11).
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0, maximum: 1.0e+6,
+                not: {exclusiveMinimum: 0, exclusiveMaximum: 0}}
+      modes:
+        description: Odd harmonics M of the gait X = a sum_j b_j sin(2 pi (2j-1) zeta).
+        type: integer
+        minimum: 1
+        maximum: 32
+        default: 8
+      min_curvature_radius:
+        description: Smallest radius of curvature of the centreline, in filament radii (0 = none).
+        type: number
+        minimum: 0
+        maximum: 1000
+        not: {exclusiveMinimum: 0, exclusiveMaximum: 0}
+        default: 2
+      wavelength_over_radius:
+        description: lambda / R, the scale of min_curvature_radius (figure 6 uses 40).
+        type: number
+        exclusiveMinimum: 1
+        maximum: 1.0e+6
+        not: {exclusiveMinimum: 0, exclusiveMaximum: 0}
+        default: 40
+      shapes_B_s:
+        description: The B_s (of B_s) whose optimal gaits figure 10(b) draws (default all).
+        type: array
+        items: {type: number, minimum: 0, maximum: 1.0e+6,
+                not: {exclusiveMinimum: 0, exclusiveMaximum: 0}}
+        default: []

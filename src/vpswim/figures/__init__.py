@@ -1,9 +1,11 @@
-"""Figures 2–9 of the paper, each a pure function of Datasets.
+"""Figures 2–9 of the paper, each a pure function of Datasets; figure 10 beyond it.
 
 ``FIGURES[k]`` is the module of figure k; it lists the data keys it reads in
 ``INPUTS`` (``"table"``, ``"sweep_<name>"``, ``"fields_<name>"``; a trailing ``*``
 means every key with that prefix) and builds the figure with
 ``make(data, config=None) -> matplotlib.figure.Figure``. :func:`save` writes it.
+``EXTRA_FIGURES[10]`` (the optimal gait, :mod:`vpswim.optimise`) has the same interface
+and its own rule (workflow/rules/optimise.smk).
 """
 
 from __future__ import annotations
@@ -15,17 +17,19 @@ from types import ModuleType
 
 from matplotlib.figure import Figure
 
-from vpswim.figures import fig2, fig3, fig4, fig5, fig6, fig7, fig8, fig9
+from vpswim.figures import fig2, fig3, fig4, fig5, fig6, fig7, fig8, fig9, fig10
 from vpswim.figures._data import MissingInputError
 
 FIGURES: dict[int, ModuleType] = {
     2: fig2, 3: fig3, 4: fig4, 5: fig5, 6: fig6, 7: fig7, 8: fig8, 9: fig9,
 }
+#: Figures beyond the paper, drawn from results/optimise/*.nc.
+EXTRA_FIGURES: dict[int, ModuleType] = {10: fig10}
 
 #: Resolution of the PNG copies.
 PNG_DPI = 200
 
-__all__ = ["FIGURES", "MissingInputError", "PNG_DPI", "save"]
+__all__ = ["FIGURES", "EXTRA_FIGURES", "MissingInputError", "PNG_DPI", "save"]
 
 
 def save(

@@ -1,0 +1,70 @@
+# The most efficient gait per (n, B_s) (vpswim.optimise) and figure 10; appends its targets.
+
+from vpswim._checks import ParameterError
+
+
+def optimise_cases(config):
+    """Optimisation jobs by name: n<n>_Bs<B_s> -> (n, B_s); n must be a table row."""
+    spec = config.get("optimise")
+    if not spec:
+        return {}
+    missing = set(spec["n"]) - set(config["grid"]["n"])
+    if config["force_law"] == "table" and missing:
+        raise ParameterError(f"config key optimise.n has {sorted(missing)} not in grid.n "
+                                f"{config['grid']['n']}")
+    if config["force_law"] == "newtonian" and set(spec["n"]) != {1}:
+        raise ParameterError("config key optimise.n must be [1] with force_law: newtonian; "
+                                f"got {spec['n']}")
+    return {f"n{wc.token(n)}_Bs{wc.token(B)}": (float(n), float(B))
+            for n in spec["n"] for B in wc.unique_sorted(spec["B_s"])}
+
+
+OPTIMISE = optimise_cases(config)
+
+
+localrules:
+    figure10,
+
+
+rule optimise:
+    input:
+        [] if config["force_law"] == "newtonian" else ["results/table.nc"],
+    output:
+        "results/optimise/{name}.nc",
+    log:
+        "logs/optimise/{name}.log",
+    params:
+        case=lambda w: {"n": OPTIMISE[w.name][0], "B_s": OPTIMISE[w.name][1],
+                        "force_law": config["force_law"],
+                        **{k: v for k, v in config["optimise"].items() if k not in ("n", "B_s")}},
+    benchmark:
+        "results/benchmarks/optimise/{name}.tsv"
+    threads: 1
+    wildcard_constraints:
+        name="|".join(map(re.escape, OPTIMISE)) or "$^",
+    script:
+        "../scripts/optimise.py"
+
+
+rule figure10:
+    input:
+        expand("results/optimise/{name}.nc", name=list(OPTIMISE)),
+    output:
+        pdf="results/figures/fig10.pdf",
+        png="results/figures/fig10.png",
+    log:
+        "logs/figures/fig10.log",
+    params:
+        data_keys=[f"optimise_{k}" for k in OPTIMISE],
+        options={"shapes_B_s": config.get("optimise", {}).get("shapes_B_s", [])},
+    threads: 1
+    run:
+        from vpswim.figures import EXTRA_FIGURES, save
+        from vpswim.io import read_netcdf
+
+        data = {k: read_netcdf(p) for k, p in zip(params.data_keys, input, strict=True)}
+        save(EXTRA_FIGURES[10].make(data, config=params.options), output.pdf, output.png)
+
+
+if OPTIMISE:
+    TARGETS += ["results/figures/fig10.pdf", "results/figures/fig10.png"]

@@ -1,0 +1,29 @@
+"""Rule optimise: the most efficient gait at one (n, B_s) -> results/optimise/<name>.nc."""
+
+import logging
+from typing import TYPE_CHECKING
+
+from vpswim.forcelaw import NewtonianLaw
+from vpswim.io import write_netcdf_atomic
+from vpswim.optimise import optimise, optimum_record
+from vpswim.table import ForceTable
+
+if TYPE_CHECKING:
+    from snakemake.iocontainers import snakemake
+
+logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
+                    format="%(asctime)s %(levelname)s %(name)s: %(message)s")
+case = snakemake.params.case
+if case["force_law"] == "newtonian":
+    law, label = NewtonianLaw(), "newtonian"
+else:
+    law, label = ForceTable.from_netcdf(snakemake.input[0]), str(snakemake.input[0])
+logging.info("optimise %s: n = %g, B_s = %g, force law %s", snakemake.wildcards.name,
+             case["n"], case["B_s"], label)
+opt = optimise(case["n"], case["B_s"], law, modes=case["modes"],
+               rho=case["min_curvature_radius"],
+               wavelength_over_radius=case["wavelength_over_radius"], progress=logging.info)
+logging.info("eta = %.6f (a = %.4f, margin over the paper's gaits %+.4f), %d solves, %.1f s, "
+             "converged %s, spread %.2e", opt.eta, opt.a, opt.margin, opt.solves, opt.seconds,
+             opt.converged, opt.spread)
+write_netcdf_atomic(optimum_record(opt, force_law=label, config=case), snakemake.output[0])
