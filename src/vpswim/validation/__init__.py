@@ -4,8 +4,9 @@ a list of :class:`Check` out, rendered as Markdown and CSV (``results/validation
 Groups: ``cylinder`` (§2.1, App. A: the force table against exact and asymptotic
 results), ``swimmer`` (§3, with ``ForceTable(table)`` or the Newtonian law (2.7), and
 the sweeps where they hold the point needed) and ``consistency`` (energy identity,
-symmetries, convergence of the table). docs/validation.md explains every choice and
-every disagreement with the paper.
+symmetries, convergence of the table). The optimiser's checks (``checks_optimise``, in
+the ``swimmer`` group) read the optimal gaits ``results/optimise/*.nc``.
+docs/validation.md explains every choice and every disagreement with the paper.
 """
 
 from __future__ import annotations
@@ -14,7 +15,7 @@ from collections.abc import Mapping
 
 import xarray as xr
 
-from vpswim.validation import checks_consistency, checks_cylinder, checks_swimmer
+from vpswim.validation import checks_consistency, checks_cylinder, checks_optimise, checks_swimmer
 from vpswim.validation.check import Check, Claim, Inputs, NotChecked
 from vpswim.validation.report import render_csv, render_markdown, summary, write_text_atomic
 
@@ -22,7 +23,8 @@ from vpswim.validation.report import render_csv, render_markdown, summary, write
 CHECKS = checks_cylinder.CHECKS + checks_swimmer.CHECKS + checks_consistency.CHECKS
 
 
-def run_checks(table: xr.Dataset | None, sweeps: Mapping[str, xr.Dataset]) -> list[Check]:
+def run_checks(table: xr.Dataset | None, sweeps: Mapping[str, xr.Dataset],
+               optimised: Mapping[str, xr.Dataset] | None = None) -> list[Check]:
     """Evaluate every claim of the paper on the force table and the swimmer sweeps.
 
     Parameters
@@ -32,9 +34,12 @@ def run_checks(table: xr.Dataset | None, sweeps: Mapping[str, xr.Dataset]) -> li
     sweeps
         Swimmer sweeps by name (``results/sweeps/{name}.nc``); a point they lack is solved
         with ``ForceTable(table)``.
+    optimised
+        Optimal gaits by name (``results/optimise/{name}.nc``); None reports their checks
+        as not checked.
     """
     inp = Inputs(table, sweeps)
-    return [c for check in CHECKS for c in check(inp)]
+    return [c for check in CHECKS for c in check(inp)] + checks_optimise.run(optimised)
 
 
 __all__ = ["Check", "Claim", "NotChecked", "CHECKS", "run_checks", "render_markdown",
