@@ -47,7 +47,9 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
             _efficiency(ax_e, rows)
             _shapes(ax_s, rows, shapes_B_s)
         eff[0].set_ylabel(r"$\eta$")
-        eff[0].legend(loc="upper left", fontsize=5.5)
+        drawn = [ax for ax in eff if ax.get_lines()]
+        if drawn:
+            drawn[0].legend(loc="lower right", fontsize=5.5)
         shapes[0].set_ylabel(r"$\mathcal{X}/a$")
         label_panels(eff, "abc")
         label_panels(shapes, "def")
