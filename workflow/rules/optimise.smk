@@ -3,23 +3,17 @@
 from vpswim._checks import ParameterError
 
 
-def optimise_cases(config):
-    """Optimisation jobs by name: n<n>_Bs<B_s> -> (n, B_s); n must be a table row."""
-    spec = config.get("optimise")
-    if not spec:
-        return {}
-    missing = set(spec["n"]) - set(config["grid"]["n"])
-    if config["force_law"] == "table" and missing:
-        raise ParameterError(f"config key optimise.n has {sorted(missing)} not in grid.n "
-                                f"{config['grid']['n']}")
-    if config["force_law"] == "newtonian" and set(spec["n"]) != {1}:
-        raise ParameterError("config key optimise.n must be [1] with force_law: newtonian; "
-                                f"got {spec['n']}")
-    return {f"n{wc.token(n)}_Bs{wc.token(B)}": (float(n), float(B))
-            for n in spec["n"] for B in wc.unique_sorted(spec["B_s"])}
-
-
-OPTIMISE = optimise_cases(config)
+# Jobs by name, n<n>_Bs<B_s> -> (n, B_s); each n must be a row of the table.
+OPTIMISE = {f"n{wc.token(n)}_Bs{wc.token(B)}": (float(n), float(B))
+            for n in config.get("optimise", {}).get("n", [])
+            for B in wc.unique_sorted(config["optimise"]["B_s"])}
+_unknown_n = {n for n, _ in OPTIMISE.values()} - {float(n) for n in config["grid"]["n"]}
+if config["force_law"] == "table" and _unknown_n:
+    raise ParameterError(f"config key optimise.n has {sorted(_unknown_n)} not in grid.n "
+                         f"{config['grid']['n']}")
+if config["force_law"] == "newtonian" and {n for n, _ in OPTIMISE.values()} - {1.0}:
+    raise ParameterError("config key optimise.n must be [1] with force_law: newtonian; got "
+                         f"{config['optimise']['n']}")
 
 
 localrules:
@@ -58,12 +52,8 @@ rule figure10:
         data_keys=[f"optimise_{k}" for k in OPTIMISE],
         options={"shapes_B_s": config.get("optimise", {}).get("shapes_B_s", [])},
     threads: 1
-    run:
-        from vpswim.figures import EXTRA_FIGURES, save
-        from vpswim.io import read_netcdf
-
-        data = {k: read_netcdf(p) for k, p in zip(params.data_keys, input, strict=True)}
-        save(EXTRA_FIGURES[10].make(data, config=params.options), output.pdf, output.png)
+    script:
+        "../scripts/figure10.py"
 
 
 if OPTIMISE:

@@ -1,9 +1,9 @@
 """Figure 10 (beyond the paper): the most efficient symmetric gait (vpswim.optimise).
 
-(a) eta_opt against B_s, one panel per n, with the paper's gaits (sinusoid (2.4),
+(a)-(c) eta_opt against B_s, one panel per n, with the paper's gaits (sinusoid (2.4),
 sawtooth (3.13), smoothed square (3.14)) at their own best amplitude beside it, and the
 burrowing bound beta/sqrt(beta^2 + 4) of (3.18) (:func:`vpswim.optimise.burrowing_bound`);
-(b) the optimal gaits X(zeta)/a over one wavelength, coloured by B_s. The optimum obeys
+(d)-(f) the optimal gaits X(zeta)/a over one wavelength, coloured by B_s. The optimum obeys
 the curvature constraint recorded in each file; the paper's gaits do not.
 """
 
@@ -24,7 +24,7 @@ INPUTS: tuple[str, ...] = ("optimise_*",)
 #: ``config`` keys: ``shapes_B_s``, the B_s whose gaits panel (b) draws ([] = all).
 DEFAULTS: dict = {"shapes_B_s": []}
 #: Line styles of the paper's gaits in panel (a).
-PAPER_STYLES = {"sine": ":", "sawtooth": "--", "square": "-."}
+PAPER_STYLES = {"sine": (":", "v"), "sawtooth": ("--", "^"), "square": ("-.", "s")}
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
@@ -65,8 +65,9 @@ def _efficiency(ax, rows: list[xr.Dataset]) -> None:
     B_s = np.array([float(r.attrs["B_s"]) for r in rows])
     ax.plot(B_s, [float(r["eta"]) for r in rows], "k-o", ms=3, lw=1.5, label="optimum")
     for k, gait in enumerate(rows[0]["gait"].values):
+        ls, marker = PAPER_STYLES.get(str(gait), ("-", "o"))
         ax.plot(B_s, [float(r["paper_eta"][k]) for r in rows], color=style.sequence_colors(3)[k],
-                ls=PAPER_STYLES.get(str(gait), "-"), lw=1.0, label=str(gait))
+                ls=ls, marker=marker, ms=2.5, mfc="none", lw=1.0, label=str(gait))
     ax.axhline(burrowing_bound()["eta"], color=style.THEORY_COLOR, lw=0.8, ls="--",
                label="(3.18) bound")
     ax.set_xscale("log")
