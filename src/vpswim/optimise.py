@@ -16,7 +16,7 @@ derivative-free trust-region polish (COBYQA) from the two best. Both polished re
 kept: their spread measures whether the optimum is reproducible.
 
 Where the force balance (2.19) has several roots (a slow and a burrowing state at large
-B_s, :func:`force_balance_roots`), W_s is the root :func:`vpswim.swimmer.swim` finds.
+B_s, :func:`force_balance_roots`), W_s is the root :func:`vpswim.swimmer.sweep` finds.
 
 Closed forms to compare with:
 
@@ -36,14 +36,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import xarray as xr
 from scipy.optimize import brentq, minimize, minimize_scalar
-from scipy.optimize.elementwise import bracket_root, find_root
 
 from vpswim._checks import ParameterError, require_range
 from vpswim.asymptotics.cylinder import BETA_WINDOW
 from vpswim.forcelaw import ForceLaw
 from vpswim.io import provenance
 from vpswim.kinematics import arclength, period_integral, quarter_period_rule, slope_angle
-from vpswim.swimmer import W_TOL, _solve_many, efficiency, thrust, thrust_and_power
+from vpswim.swimmer import _solve_many, efficiency, thrust, thrust_and_power
 from vpswim.waveforms import Fourier, Waveform, make_waveform, with_amplitude
 
 #: lambda / R of figure 6: the default scale of the curvature constraint.
@@ -140,7 +139,7 @@ def burrowing_bound(beta: float = BETA_WINDOW) -> dict[str, float]:
 
 @dataclass(frozen=True)
 class Start:
-    """One polished start: the family it began from and where SLSQP ended."""
+    """One polished start: the family it began from and where the polish ended."""
 
     label: str
     eta_start: float
@@ -163,7 +162,7 @@ class Optimum:
     min_radius
         Its smallest radius of curvature in filament radii (at ``wavelength_over_radius``).
     converged
-        SLSQP converged from the best start and the swimmer solve converged.
+        The polish of the best start converged and so did its swimmer solve.
     solves
         Swimmer solves used (one per gait evaluated).
     spread
@@ -230,22 +229,16 @@ class _Swimmers:
         self.zeta = quarter_period_rule()[0]
         self.solves = 0
 
-    def solve(self, waveforms: list[Waveform], W0: float | None = None
-              ) -> tuple[np.ndarray, ...]:
+    def solve(self, waveforms: list[Waveform]) -> tuple[np.ndarray, ...]:
         """(eta, W_s, P, Q) of each gait; eta = 0 where the root finder failed.
 
-        With ``W0`` (the speed of a nearby gait) the root of (2.19) is bracketed around
-        it and refined by Chandrupatla's method, a few thrust evaluations for the
-        gradient's slightly perturbed gaits; otherwise :func:`vpswim.swimmer` brackets
-        from W_s = 1 down.
+        W_s as :func:`vpswim.swimmer.sweep` finds it: bracketed from W_s = 1 down, then
+        Chandrupatla's method, all gaits in one vectorised solve.
         """
         Phi = np.stack([slope_angle(w, self.zeta) for w in waveforms])
         Q = np.array([arclength(w) for w in waveforms])
         self.solves += len(waveforms)
-        if W0 is None or not math.isfinite(W0):
-            W, ok = _solve_many(Phi, Q, self.n, self.B_s, self.law)
-        else:
-            W, ok = self._near(Phi, Q, W0)
+        W, ok = _solve_many(Phi, Q, self.n, self.B_s, self.law)
         good = ok & np.isfinite(W)
         eta, P = np.zeros_like(Q), np.full_like(Q, np.nan)
         if good.any():
@@ -253,25 +246,6 @@ class _Swimmers:
                                           self.law)
             eta[good] = efficiency(W[good], Q[good], P[good], self.n, self.B_s, self.law)
         return np.nan_to_num(eta, nan=0.0), W, P, Q
-
-    def _near(self, Phi: np.ndarray, Q: np.ndarray, W0: float) -> tuple[np.ndarray, np.ndarray]:
-        def f(W: np.ndarray, i: np.ndarray) -> np.ndarray:
-            return thrust(W, Phi[i], Q[i], self.n, self.B_s, self.law)
-
-        rows = np.arange(Q.size)
-        d = 1e-3 * abs(1.0 - W0) + 1e-9
-        hi = min(W0 + d, 1.0 - 1e-12)
-        br = bracket_root(f, np.full(Q.size, hi - 2 * d), np.full(Q.size, hi), xmax=1.0,
-                          args=(rows,), maxiter=40)
-        lo, hi = br.bracket
-        W = np.full(Q.size, np.nan)
-        ok = np.asarray(br.success, dtype=bool)
-        if ok.any():
-            res = find_root(f, (lo[ok], hi[ok]), args=(rows[ok],),
-                            tolerances={"xatol": W_TOL, "xrtol": 1e-13})
-            W[ok] = res.x
-            ok[ok] = res.success
-        return W, ok
 
     def eta(self, waveform: Waveform) -> float:
         return float(self.solve([waveform])[0][0])
@@ -328,7 +302,7 @@ def slopes_norm(s: np.ndarray) -> float:
 
 
 def _constraints(modes: int, kappa_max: float) -> list[dict]:
-    """SLSQP inequality constraints (>= 0): a >= A_MIN and curvature <= kappa_max."""
+    """Inequality constraints (>= 0, scipy form): a >= A_MIN and curvature <= kappa_max."""
     k = harmonics(modes)
     sign = np.where(np.arange(modes) % 2 == 0, 1.0, -1.0)
     cons = [{"type": "ineq", "fun": lambda s: (np.dot(s / k, sign) - A_MIN) / A_MIN,
@@ -356,7 +330,7 @@ def _polish(swimmers: _Swimmers, s0: np.ndarray, label: str, eta0: float,
             kappa_max: float, progress: Callable[[str], None] | None) -> Start:
     """A derivative-free trust-region polish (COBYQA) from slopes ``s0``.
 
-    Each gait's W_s is found as :func:`vpswim.swimmer.swim` finds it (bracketed from
+    Each gait's W_s is found as :func:`vpswim.swimmer.sweep` finds it (bracketed from
     W_s = 1 down). Where (2.19) has several roots (a slow and a burrowing state, see
     :func:`force_balance_roots`) that choice can jump between them, so eta has cliffs on
     the edge of the burrowing window (3.18); a gradient method steps off them, a trust
@@ -451,7 +425,7 @@ def optimise(
     compare
         Also find the paper's gaits at their best amplitude (:func:`paper_gaits`).
     progress
-        Called with a line of text after each stage and SLSQP iteration.
+        Called with a line of text after each start and each improvement of a polish.
     """
     n = require_range("n", n, 0.0, lo_open=True)
     B_s = require_range("B_s", B_s, 0.0)
