@@ -9,9 +9,10 @@ Slenderness is a constraint: the centreline's radius of curvature (1 + X'^2)^(3/
 (in wavelengths) must stay >= rho R/lambda, i.e. rho filament radii, with lambda/R = 40
 (figure 6) by default; rho = 0 lifts it. The §2.2 theory needs it >> 1 (``a << lambda/R``).
 
-The search (:func:`optimise`): a global stage over four shape families (sinusoid, a
-smoothed triangle wave, a flattened sinusoid and the gait of least Q inside the burrowing
-window, :func:`minimum_burrowing_arclength`), each at its best feasible amplitude; then a
+The search (:func:`optimise`): a global stage over five shape families (sinusoid, the
+sawtooth (3.13) truncated to M terms, a smoothed triangle wave, a flattened sinusoid and the
+gait of least Q inside the burrowing window, :func:`minimum_burrowing_arclength`), each at
+its best feasible amplitude; then a
 derivative-free trust-region polish (COBYQA) from the two best. Both polished results are
 kept: their spread measures whether the optimum is reproducible.
 
@@ -284,16 +285,22 @@ def _best_amplitude(waveform: Waveform, swimmers: _Swimmers, a_max: float = A_MA
 def start_shapes(modes: int) -> dict[str, np.ndarray]:
     """Unit-amplitude slope vectors of the global stage's shape families.
 
-    ``sine``: s = (1, 0, ...); ``triangle``: the triangle wave's slope series
-    s_j ~ (-1)^(j-1)/(2j - 1) with Fejer weights (1 - (j-1)/M), no Gibbs overshoot;
+    ``sine``: s = (1, 0, ...); ``sawtooth``: the triangle wave's slope series
+    s_j ~ (-1)^(j-1)/(2j - 1), the first M terms of (3.13) (all of it for M = 16);
+    ``triangle``: the same with Fejer weights (1 - (j-1)/M), no Gibbs overshoot;
     ``flattened``: the sinusoid plus a third harmonic, broader crests (square-like).
     """
     j = np.arange(1, modes + 1)
-    shapes = {"sine": (j == 1).astype(float),
-              "triangle": (-1.0) ** (j - 1) / (2 * j - 1) * (1.0 - (j - 1) / modes)}
+    saw = (-1.0) ** (j - 1) / (2 * j - 1)
+    shapes = {"sine": (j == 1).astype(float), "sawtooth": saw,
+              "triangle": saw * (1.0 - (j - 1) / modes)}
     if modes > 1:
         shapes["flattened"] = np.where(j == 1, 1.0, np.where(j == 2, 0.5, 0.0))
-    return {k: v / slopes_norm(v) for k, v in shapes.items()}
+    out: dict[str, np.ndarray] = {}
+    for name, s in shapes.items():  # for M = 1 they are all the sinusoid
+        if not any(np.allclose(s / slopes_norm(s), v) for v in out.values()):
+            out[name] = s / slopes_norm(s)
+    return out
 
 
 def slopes_norm(s: np.ndarray) -> float:
