@@ -47,7 +47,7 @@ def test_cylinder_json_keys(capsys):
         (["swim", "--a", "0.1", "--Bs", "-1"], "--Bs"),
         (["swim", "--a", "0.1", "--waveform", "zigzag"], "--waveform"),
         (["swim", "--a", "0.1", "--n", "0.5", "--forces", "missing.nc"], "--forces"),
-        (["swim", "--a", "0.1", "--n", "0.5"], "--n"),
+        (["swim", "--a", "0.1", "--n", "0.5", "--forces", "newtonian"], "--n"),
         (["swim", "--a", "0.1", "--waveform", "square", "--sharpness", "-2"], "--sharpness"),
         (["cylinder", "--n", "9", "--Bi", "1", "--delta", "0.1"], "--n"),
         (["cylinder", "--n", "1", "--Bi", "0", "--delta", "0.1"], "--Bi"),

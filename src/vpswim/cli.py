@@ -1,4 +1,4 @@
-"""The ``vpswim`` command: ``vpswim swim`` and ``vpswim cylinder``.
+"""The ``vpswim`` command: ``vpswim swim``, ``vpswim cylinder`` and ``vpswim table ship``.
 
 Bad input exits with status 2 and one line naming the argument and its
 allowed range; ``--json`` prints one JSON object on one line.
@@ -35,7 +35,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--a", type=float, required=True, help="amplitude / wavelength, > 0")
     s.add_argument("--n", type=float, default=1.0, help="power-law index, > 0")
     s.add_argument("--Bs", type=float, default=0.0, help="swimmer Bingham number (2.11), >= 0")
-    s.add_argument("--forces", default="newtonian", help="newtonian | PATH.nc (a force table)")
+    s.add_argument("--forces", default="default",
+                   help="default (the shipped table) | newtonian | PATH.nc (a force table)")
     s.add_argument("--json", action="store_true", help="one JSON object on one line")
 
     c = sub.add_parser("cylinder", help="drag on a cylinder moving at angle delta to its axis")
@@ -47,12 +48,27 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--tol", type=float, default=None, help="convergence tolerance")
     c.add_argument("--json", action="store_true", help="one JSON object on one line")
     c.add_argument("--fields", default=None, help="write the fields to this NetCDF file")
+
+    t = sub.add_parser("table", help="the force table shipped with vpswim")
+    ship = t.add_subparsers(dest="action", required=True, parser_class=_Parser).add_parser(
+        "ship", help="ship a finished run's force table (every point certified) with vpswim")
+    ship.add_argument("table", help="the table to ship, e.g. results/table.nc")
+    ship.add_argument("--to", default=None, help="destination (default: the package's data)")
+    ship.add_argument("--json", action="store_true", help="one JSON object on one line")
     return p
 
 
 def _force_law(spec: str, n: float, B_s: float):
-    """The force law named on the command line: ``newtonian`` or a table path."""
+    """The force law named on the command line: ``default``, ``newtonian`` or a table path."""
     from vpswim.forcelaw import NewtonianLaw
+
+    if spec == "default":
+        from vpswim.shipped import default_table
+
+        try:
+            return default_table()
+        except ParameterError as exc:
+            raise ParameterError(f"--forces default: {exc} (or pass --forces PATH.nc)") from None
 
     if spec == "newtonian":
         if n != 1.0:
@@ -62,7 +78,8 @@ def _force_law(spec: str, n: float, B_s: float):
 
     path = Path(spec)
     if not path.is_file():
-        raise ParameterError(f"--forces must be 'newtonian' or a table file; got {spec!r}")
+        raise ParameterError(
+            f"--forces must be 'default', 'newtonian' or a table file; got {spec!r}")
     try:
         return ForceTable.from_netcdf(path)
     except (TableError, OSError, ValueError) as exc:
@@ -116,6 +133,14 @@ def _cylinder(args: argparse.Namespace) -> dict:
     return sol.summary()
 
 
+def _table_ship(args: argparse.Namespace) -> dict:
+    from vpswim.shipped import provenance_summary, ship, shipped_path
+
+    dest = Path(args.to) if args.to else shipped_path()
+    ds = ship(args.table, dest)
+    return {"path": str(dest), "bytes": dest.stat().st_size, **provenance_summary(ds)}
+
+
 def _print(result: dict, as_json: bool) -> None:
     if as_json:
         print(json.dumps(_finite(result), separators=(",", ":"), allow_nan=False, default=str))
@@ -141,7 +166,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     try:
         args = _parser().parse_args(argv)
-        result = _swim(args) if args.command == "swim" else _cylinder(args)
+        result = {"swim": _swim, "cylinder": _cylinder, "table": _table_ship}[args.command](args)
     except ParameterError as exc:
         print(f"vpswim: error: {exc}", file=sys.stderr)
         return 2

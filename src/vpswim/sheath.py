@@ -11,6 +11,11 @@ For delta < 0 the reflection x -> -x of the cylinder problem (see
 :func:`vpswim.forcelaw.extend`) gives r_y(theta; delta) = r_y(pi - theta; -delta):
 theta = 0 of the tabulated (0 <= delta <= pi/2) solution then points along
 -x_hat. The reflection z -> -z (delta -> pi - delta) leaves r_y unchanged.
+
+Laid off along the normal, a yield radius larger than the centreline's radius of
+curvature on the concave side of a bend folds the mapped surface back on itself: the
+yielded regions of neighbouring cross-sections overlap and slender-body theory no longer
+describes the flow there (§3, the paper's figure 6g). :func:`folded` finds those stretches.
 """
 
 from __future__ import annotations
@@ -41,7 +46,7 @@ class YieldSurfaces:
     Attributes
     ----------
     zeta
-        Phases of the sampled segments, -1/2 .. 1/2 (Z = zeta at t = 0).
+        Phases of the sampled segments, -span/2 .. span/2 (Z = zeta at t = 0).
     body
         Centreline (X, Z), shape (2, N).
     plus, minus
@@ -52,6 +57,8 @@ class YieldSurfaces:
         (the surface is symmetric in Y -> -Y); shape (2, N).
     delta, Bi
         Motion angle (2.18) and local Bingham number (2.12) of each segment.
+    plus_folded, minus_folded
+        Where the mapping of ``plus``, ``minus`` folds back (:func:`folded`), shape (N,).
     """
 
     zeta: np.ndarray
@@ -61,6 +68,21 @@ class YieldSurfaces:
     out_of_plane: np.ndarray
     delta: np.ndarray
     Bi: np.ndarray
+    plus_folded: np.ndarray
+    minus_folded: np.ndarray
+
+
+def folded(body: np.ndarray, surface: np.ndarray) -> np.ndarray:
+    """Where a surface mapped along the normals of ``body`` runs backwards, shape (N,).
+
+    For ``surface = body + r x_hat``, d(surface)/d(zeta) . d(body)/d(zeta) =
+    |d(body)/d(zeta)|^2 (1 - r kappa), kappa the curvature of the centreline towards
+    x_hat: the mapped surface runs backwards exactly where the yield radius exceeds the
+    radius of curvature on the concave side, and its loops (swallowtails) are made there.
+    Both arrays have shape (2, N) and are sampled at the same, increasing phases.
+    """
+    tangent = np.gradient(body, axis=1)
+    return np.sum(np.gradient(surface, axis=1) * tangent, axis=0) <= 0.0
 
 
 def yield_surfaces(
@@ -72,6 +94,7 @@ def yield_surfaces(
     lambda_over_R: float,
     *,
     points: int = 401,
+    span: float = 1.0,
 ) -> YieldSurfaces:
     """Map each cross-section's outer yield radius onto the swimmer (figure 6).
 
@@ -84,10 +107,14 @@ def yield_surfaces(
     lambda_over_R
         Wavelength over cylinder radius (figure 6 uses 40).
     points
-        Number of segments sampled over one wavelength.
+        Number of segments sampled.
+    span
+        Wavelengths sampled, centred on zeta = 0: a span > 1 gives a window of one
+        wavelength the surfaces mapped from the segments just outside it.
     """
     lambda_over_R = require_range("lambda_over_R", lambda_over_R, 0.0, lo_open=True)
-    zeta = np.linspace(-0.5, 0.5, points)
+    span = require_range("span", span, 0.0, lo_open=True)
+    zeta = np.linspace(-0.5 * span, 0.5 * span, points)
     Phi = slope_angle(waveform, zeta)
     along, normal = axial_and_normal_speed(Phi, arclength(waveform), W_s)
     delta = np.arctan2(normal, along)
@@ -102,15 +129,18 @@ def yield_surfaces(
     X = waveform.X(zeta)
     x_hat = np.array([np.cos(Phi), -np.sin(Phi)])
     body = np.array([X, zeta])
+    plus, minus = body + r[:, 0] * x_hat, body - r[:, -1] * x_hat
     return YieldSurfaces(
         zeta=zeta,
         body=body,
-        plus=body + r[:, 0] * x_hat,
-        minus=body - r[:, -1] * x_hat,
+        plus=plus,
+        minus=minus,
         out_of_plane=np.array([r[:, r.shape[1] // 2], zeta]),
         delta=delta,
         Bi=Bi,
+        plus_folded=folded(body, plus),
+        minus_folded=folded(body, minus),
     )
 
 
-__all__ = ["YieldRadius", "YieldSurfaces", "yield_surfaces"]
+__all__ = ["YieldRadius", "YieldSurfaces", "folded", "yield_surfaces"]

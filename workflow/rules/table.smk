@@ -3,7 +3,10 @@
 # row that gains a delta solves only that point and a killed job keeps its finished
 # points. Rows, not points, are the jobs: Snakemake's own cost per job (~1 s here, plus
 # the scheduler's) would otherwise be a third of the default table's run time.
-# Then the gather into results/table.nc, and the full-field solves of figure 9.
+# Then the gather into results/table.nc, and the full-field solves of figure 9. With
+# `table: shipped` results/table.nc is the table shipped with vpswim instead: no solves.
+
+from vpswim import shipped
 
 DELTAS = wc.delta_values(config["grid"]["delta"])
 
@@ -24,18 +27,33 @@ rule solve:
         "../scripts/solve.py"
 
 
-rule gather:
-    input:
-        [wc.row_path(*row) for row in ROWS],
-    output:
-        "results/table.nc",
-    log:
-        "logs/gather.log",
-    params:
-        table_config=wc.table_config(config),
-    threads: 1
-    script:
-        "../scripts/gather.py"
+if config["table"] == "build":
+
+    rule gather:
+        input:
+            [wc.row_path(*row) for row in ROWS],
+        output:
+            "results/table.nc",
+        log:
+            "logs/gather.log",
+        params:
+            table_config=wc.table_config(config),
+        threads: 1
+        script:
+            "../scripts/gather.py"
+
+else:  # table: shipped -- no solves: the table shipped with vpswim (vpswim.shipped)
+
+    rule shipped_table:
+        input:
+            str(shipped.require_shipped("config key table is 'shipped'")),
+        output:
+            "results/table.nc",
+        log:
+            "logs/shipped_table.log",
+        threads: 1
+        script:
+            "../scripts/shipped_table.py"
 
 
 rule fields:

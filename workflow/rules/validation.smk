@@ -19,3 +19,7 @@ rule validation:
 
 
 TARGETS += ["results/validation.md", "results/validation.csv"]
+
+
+# The HTML report's pages and the figures' captions.
+include: "report.smk"

@@ -84,6 +84,12 @@ properties:
       - enum: [coarse, default, paper]
       - {type: integer, minimum: 4, maximum: 4096}
     default: default
+  table:
+    description: >
+      Where results/table.nc comes from: build (solve every point of grid, then gather) or
+      shipped (the table shipped with vpswim, vpswim.shipped: no solves; grid is unused).
+    enum: [build, shipped]
+    default: build
   force_law:
     description: Force law of the sweeps, the gathered table or Newtonian (2.7).
     enum: [table, newtonian]

@@ -4,9 +4,12 @@ n = 1, lambda/R = 40; columns B_s = 0.1, 1, 100 and rows a = 0.05, 0.1, 0.15. Ea
 swimmer is solved here (:func:`vpswim.swimmer.swim` with the table's force law,
 :class:`vpswim.table.ForceTable`) and each cross-section's outer yield radius mapped
 onto it (:func:`vpswim.sheath.yield_surfaces`). Every panel shows one wavelength: the
-body (black) and its in-plane yield surfaces (grey) and, for B_s >= ``B_s_out_of_plane``,
+body (black) and its in-plane yield surfaces (grey; mapped from two wavelengths, so the
+segments just outside the window draw its edges) and, for B_s >= ``B_s_out_of_plane``,
 the out-of-plane yield surface (Y, Z) drawn above it; the speed W_s is written in each
-panel.
+panel. Where a yield radius exceeds the centreline's radius of curvature the mapping
+folds back (:func:`vpswim.sheath.folded`): slender-body theory cannot draw the sheath
+there, and the folded stretch is dotted.
 """
 
 from __future__ import annotations
@@ -37,6 +40,8 @@ YIELD_COLOR = "0.55"
 MAX_HEIGHT = 7.5
 #: Gap (in wavelengths) between the in-plane and the out-of-plane drawings.
 GAP = 0.03
+#: Wavelengths mapped (centred on the panel's one) and the segments sampled over them.
+SPAN, POINTS = 2.0, 801
 
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
@@ -51,11 +56,13 @@ def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figur
             waveform = make_waveform("sine", a)
             W_s = swim(waveform, n, B_s, law).W_s
             solved[a, B_s] = W_s, (None if np.isnan(W_s) else yield_surfaces(
-                waveform, n, B_s, W_s, _clipped_r_yield(law), options["lambda_over_R"]))
+                waveform, n, B_s, W_s, _clipped_r_yield(law), options["lambda_over_R"],
+                points=POINTS, span=SPAN))
     found = [(B_s, s) for (_, B_s), (_, s) in solved.items() if s is not None]
     if not found:
         raise ValueError("figure 6: the force balance (2.19) has no root for any swimmer")
-    in_plane = np.concatenate([np.r_[s.plus[0], s.minus[0], s.body[0]] for _, s in found])
+    in_plane = np.concatenate([np.r_[_shown(s.plus), _shown(s.minus), s.body[0]]
+                               for _, s in found])
     spread = [np.nanmax(np.r_[s.out_of_plane[0], 0.0]) for B_s, s in found
               if B_s >= options["B_s_out_of_plane"]]
     reach = float(max(spread, default=0.0))
@@ -103,11 +110,19 @@ def _clipped_r_yield(law: ForceTable):
     return r_yield
 
 
+def _shown(curve: np.ndarray) -> np.ndarray:
+    """X of the points of an (X, Z) curve inside the panel's wavelength, |Z| <= 1/2."""
+    return curve[0, np.abs(curve[1]) <= 0.5]
+
+
 def _panel(ax: Axes, s: YieldSurfaces, offset: float | None) -> None:
-    """Body and in-plane yield surfaces; the out-of-plane section at X = ``offset`` above."""
+    """Body and in-plane yield surfaces (folded stretches dotted); the out-of-plane
+    section at X = ``offset`` above."""
     Z = s.body[1]
-    for side in (s.plus, s.minus):
-        ax.plot(side[1], side[0], color=YIELD_COLOR, lw=0.8)
+    for side, fold in ((s.plus, s.plus_folded), (s.minus, s.minus_folded)):
+        near = fold | np.roll(fold, 1) | np.roll(fold, -1)  # the dots meet the line
+        ax.plot(side[1], np.where(fold, np.nan, side[0]), color=YIELD_COLOR, lw=0.8)
+        ax.plot(side[1], np.where(near, side[0], np.nan), color=YIELD_COLOR, lw=0.8, ls=":")
     ax.plot(Z, s.body[0], color="k", lw=1.2)
     if offset is not None:
         Y = s.out_of_plane[0]

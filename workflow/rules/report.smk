@@ -1,0 +1,46 @@
+# The HTML report, `snakemake --report results/report.html` after a run: figures 2-9 with
+# their captions (workflow/report/fig<N>.rst, which list the checks of
+# results/validation.csv naming the figure, with pass/fail), the validation table and the
+# force table's provenance (results/report/*.html), in the categories cylinder, swimmer
+# and validation.
+
+from vpswim import htmlreport
+
+
+report: "../report/workflow.rst"
+
+
+rule report_pages:
+    input:
+        figures=[
+            report(
+                f"results/figures/fig{k}.png",
+                caption=f"../report/fig{k}.rst",
+                category=htmlreport.CATEGORY[k],
+            )
+            for k in sorted(config["figures"])
+        ],
+        table="results/table.nc",
+        validation="results/validation.csv",
+    output:
+        validation=report(
+            "results/report/validation.html",
+            caption="../report/validation.rst",
+            category="validation",
+        ),
+        provenance=report(
+            "results/report/provenance.html",
+            caption="../report/provenance.rst",
+            category="validation",
+        ),
+    log:
+        "logs/report_pages.log",
+    params:
+        # read when the captions are rendered; not a rerun trigger (not a plain value)
+        checks=htmlreport.ValidationResults("results/validation.csv"),
+    threads: 1
+    script:
+        "../scripts/report_pages.py"
+
+
+TARGETS += ["results/report/validation.html", "results/report/provenance.html"]
