@@ -24,6 +24,7 @@ grid:                  # the force table: one solve per (n, Bi, delta)
 fields:                # figure 9 (a)-(d): full fields at n = 1, Bi = 1024
   n: 1
   Bi: 1024
+  resolution: 96       # a plain 96^2 grid (the table's 40^2 draws jagged yield surfaces)
   two_delta_over_pi: [0.75, 0.5, 0.1, 0.05]
 
 sweeps:                # swimmer sweeps; the names are the figures' data keys sweep_<name>

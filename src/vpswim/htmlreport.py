@@ -21,6 +21,8 @@ from pathlib import Path
 CATEGORY = {2: "cylinder", 3: "swimmer", 4: "swimmer", 5: "swimmer", 6: "swimmer",
             7: "swimmer", 8: "cylinder", 9: "cylinder"}
 _FIGURE = re.compile(r"\bfigure\s+(\d+)", re.IGNORECASE)
+#: Characters with a meaning in reStructuredText inline text (|x| substitutes, *x* emphasises).
+_RST_SPECIAL = re.compile(r"([\\*|_`])")
 #: Colours of the verdicts in the HTML pages.
 _STATUS_COLOR = {"pass": "#1b7a33", "FAIL": "#b3261e", "not checked": "#6b6b6b"}
 _STYLE = ("body{font-family:sans-serif;font-size:13px;margin:1em}"
@@ -63,8 +65,8 @@ class ValidationResults:
         if not rows:
             return "No check of results/validation.md tests this figure."
         lines = [f"**Checks** (results/validation.md): {self.summary(rows)}.", ""]
-        lines += [f"- ``{r['id']}`` ({r['source']}): **{r['status']}**; {r['statement']}"
-                  for r in rows]
+        lines += [f"- ``{r['id']}`` ({_rst(r['source'])}): **{r['status']}**; "
+                  f"{_rst(r['statement'])}" for r in rows]
         return "\n".join(lines)
 
     def summary(self, rows: Sequence[Mapping[str, str]] | None = None) -> str:
@@ -72,6 +74,11 @@ class ValidationResults:
         rows = self.rows if rows is None else rows
         counts = {s: sum(r["status"] == s for r in rows) for s in _STATUS_COLOR}
         return ", ".join(f"{v} {k}" for k, v in counts.items() if v) or "no checks"
+
+
+def _rst(text: str) -> str:
+    """``text`` as literal reStructuredText inline text."""
+    return _RST_SPECIAL.sub(r"\\\1", text)
 
 
 def _page(title: str, body: str) -> str:

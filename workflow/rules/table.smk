@@ -64,7 +64,7 @@ rule fields:
     params:
         point=lambda w: FIELDS[w.name],
         method=config["method"],
-        resolution=config["resolution"],
+        resolution=config["fields"].get("resolution", config["resolution"]),
     threads: 1
     wildcard_constraints:
         name="|".join(map(re.escape, FIELDS)) or "$^",

@@ -170,6 +170,13 @@ properties:
     properties:
       n: {type: number, minimum: 0.2, maximum: 3}
       Bi: {type: number, exclusiveMinimum: 0, maximum: 65536}
+      resolution:
+        description: >
+          Solver resolution of the field solves (default: resolution); a finer grid than the
+          table's draws smoother fields and yield surfaces in figure 9 (a)-(d).
+        anyOf:
+          - enum: [coarse, default, paper]
+          - {type: integer, minimum: 4, maximum: 4096}
       two_delta_over_pi:
         type: array
         uniqueItems: true

@@ -24,8 +24,10 @@ from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure, SubFigure
 from matplotlib.patches import Circle
 from scipy.interpolate import RegularGridInterpolator
+from scipy.ndimage import gaussian_filter1d
 
 from vpswim.asymptotics import A_FZ, BETA_WINDOW, FX_PLASTIC, alpha_n
+from vpswim.cylinder.yield_surface import outer_yield_radius
 from vpswim.figures import style
 from vpswim.figures._data import figure_options, force_angle, require, table_slice, with_prefix
 from vpswim.figures.fig8 import J_LARGE, N_CURVES, window_curves
@@ -39,6 +41,9 @@ DEFAULTS: dict = {"extent": None}
 GAMMADOT_DECADES = 3.0
 #: Contour levels of the axial speed w.
 W_LEVELS = np.linspace(0.1, 0.9, 9)
+#: Width (standard deviation, in azimuthal cells of the solution) of the smoothing of the
+#: outer yield radius, see ``_yield_radius``.
+YIELD_SMOOTHING = 2.0
 #: Streamlines of (u, v) and the direction of motion (blue); contours of w (green).
 STREAMLINE_COLOR = "#1f5fa8"
 W_CONTOUR_COLOR = "#2e8b3a"
@@ -91,10 +96,9 @@ def _field_panel(ax: Axes, field: xr.Dataset, norm: LogNorm, extent: float):
                   broken_streamlines=False)
     ax.contour(X, -Y, field["w"].transpose("r", "theta").values, levels=W_LEVELS,
                colors=W_CONTOUR_COLOR, linewidths=0.5)
-    if "r_yield" in field:
-        theta_y, ry = _yield_radius(field)
-        for sign in (1.0, -1.0):
-            ax.plot(ry * np.cos(theta_y), sign * ry * np.sin(theta_y), color="0.45", lw=0.8)
+    theta_y, ry = _yield_radius(field)
+    for sign in (1.0, -1.0):
+        ax.plot(ry * np.cos(theta_y), sign * ry * np.sin(theta_y), color="0.45", lw=0.8)
     ax.add_patch(Circle((0, 0), 1.0, fc="0.85", ec="k", lw=0.6, zorder=3))
     delta = float(field.attrs["delta"])
     ax.annotate("", xy=(0.75 * np.sin(delta), 0.75 * np.cos(delta)), xytext=(0, 0),
@@ -117,18 +121,26 @@ def _cartesian_velocity(field: xr.Dataset, extent: float, size: int = 60):
               for k in ("u", "v"))
     ux = np.where(Rc > r[-1], 0.0, ur * np.cos(Tc) - ut * np.sin(Tc))
     uy = np.where(Rc > r[-1], 0.0, ur * np.sin(Tc) + ut * np.cos(Tc))
-    hidden = Rc < 1.0
-    if "r_yield" in field:  # the far plug is at rest: no streamlines there
-        hidden |= Rc > np.interp(Tc, *_yield_radius(field))
+    hidden = (Rc < 1.0) | (Rc > np.interp(Tc, *_yield_radius(field)))  # far plug at rest
     return xs, ys, np.ma.array(ux, mask=hidden), np.ma.array(uy, mask=hidden)
 
 
 def _yield_radius(field: xr.Dataset) -> tuple[np.ndarray, np.ndarray]:
-    """(theta, r_y): the outer yield radius on its own azimuths (uniform on [0, pi] if uncoded)."""
-    r_y = field["r_yield"]
-    (dim,) = r_y.dims
-    theta = r_y[dim].values if dim in r_y.coords else np.linspace(0.0, np.pi, r_y.size)
-    return np.asarray(theta, float), np.asarray(r_y.values, float)
+    """(theta, r_y): the outer yield radius on every azimuth of the solution, smoothed.
+
+    r_y is located on each ray of the solution's own grid, between its last yielded node
+    and the first plug node (:func:`vpswim.cylinder.yield_surface.outer_yield_radius`),
+    so its error is up to a radial cell, which is wide out there; a Gaussian of
+    :data:`YIELD_SMOOTHING` azimuthal cells, reflected at theta = 0 and pi (the flow's
+    mirror symmetry y -> -y), removes that grid-scale noise. Where the yielded zone
+    reaches the domain's edge (NaN) the unsmoothed values are drawn.
+    """
+    gammadot = field["gammadot"].transpose("r", "theta").values
+    theta = np.asarray(field["theta"].values, float)
+    r_y = outer_yield_radius(field["r"].values, gammadot, float(field.attrs.get("n", 1.0)))
+    if np.all(np.isfinite(r_y)):
+        r_y = gaussian_filter1d(r_y, YIELD_SMOOTHING, mode="reflect")
+    return theta, r_y
 
 
 def _extent(fields: Sequence[xr.Dataset]) -> float:
