@@ -202,3 +202,23 @@ def test_synthetic_helpers_conform():
     assert synthetic_r_yield(0.1, 1.0, 10.0).shape == (33,)
     ds = tiny_fields(0.3)
     assert set(ds.data_vars) >= {"u", "v", "w", "gammadot", "tau", "r_yield"}
+
+
+def test_fig9_yield_surface_is_drawn_from_the_solution_and_smooth():
+    # gammadot vanishing linearly at r_s(theta), sampled on wide radial cells: the per-ray
+    # root is exact, and a ray-to-ray jitter of a third of a cell (the grid-scale noise of
+    # a real solution) is smoothed away.
+    from vpswim.figures.fig9 import _yield_radius
+
+    r, theta = np.linspace(1.0, 4.0, 11), np.linspace(0.0, np.pi, 65)
+    r_s = 2.5 + 0.3 * np.cos(theta)
+    jitter = 0.1 * (-1.0) ** np.arange(theta.size)
+    field = tiny_fields(0.3)
+    field = field.drop_vars(["u", "v", "w", "gammadot", "tau", "r_yield", "r", "theta"])
+    for shift, tol in ((0.0, 0.02), (jitter, 0.03)):
+        gd = np.clip(r_s + shift - r[:, None], 0.0, None)
+        f = field.assign(gammadot=(("r", "theta"), gd)).assign_coords(r=r, theta=theta)
+        got_theta, got = _yield_radius(f)
+        np.testing.assert_allclose(got_theta, theta)
+        np.testing.assert_allclose(got, r_s, atol=tol)
+        assert np.max(np.abs(np.diff(got, 2))) < 0.01  # no grid-scale wiggle

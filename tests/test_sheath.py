@@ -69,3 +69,34 @@ def test_bad_r_yield_shape_and_scale():
         yield_surfaces(w, 1.0, 1.0, 0.2, lambda d, n, Bi: np.ones((np.size(d), 32)), LAMBDA_R)
     with pytest.raises(ParameterError):
         yield_surfaces(w, 1.0, 1.0, 0.2, constant, 0.0)
+
+
+@pytest.mark.parametrize("radius", [3.0, 12.0])
+def test_folded_where_the_yield_radius_exceeds_the_radius_of_curvature(radius):
+    # x_hat turns as the slope angle Phi: d(body + r x_hat)/dzeta = (s - r Phi') t with
+    # s = |d body/d zeta|, so the +x_hat surface runs backwards where r Phi'/s >= 1,
+    # Phi' = X''/(1 + X'^2) (and the -x_hat one where -r Phi'/s >= 1).
+    a, r = 0.1, radius / LAMBDA_R
+    w = make_waveform("sine", a)
+    ys = yield_surfaces(w, 1.0, 1.0, 0.2, lambda d, n, Bi: np.full((np.size(d), 33), radius),
+                        LAMBDA_R, points=2001)
+    z = 2.0 * np.pi * ys.zeta
+    X1, X2 = 2.0 * np.pi * a * np.cos(z), -(2.0 * np.pi) ** 2 * a * np.sin(z)
+    kappa = X2 / (1.0 + X1**2) ** 1.5  # curvature towards x_hat
+    clear = np.abs(np.abs(r * kappa) - 1.0) > 0.02  # away from the fold's ends
+    np.testing.assert_array_equal(ys.plus_folded[clear], (r * kappa >= 1.0)[clear])
+    np.testing.assert_array_equal(ys.minus_folded[clear], (-r * kappa >= 1.0)[clear])
+    assert ys.plus_folded.any() == (r * np.max(np.abs(kappa)) > 1.0)
+
+
+def test_a_span_of_two_wavelengths_repeats_the_one_wavelength_surfaces():
+    w = make_waveform("sine", 0.1)
+    one = yield_surfaces(w, 1.0, 10.0, 0.5, lopsided, LAMBDA_R, points=101)
+    two = yield_surfaces(w, 1.0, 10.0, 0.5, lopsided, LAMBDA_R, points=201, span=2.0)
+    middle = slice(50, 151)
+    np.testing.assert_allclose(two.zeta[middle], one.zeta, atol=1e-15)
+    for name in ("plus", "minus", "out_of_plane"):
+        np.testing.assert_allclose(getattr(two, name)[:, middle], getattr(one, name),
+                                   atol=1e-12)
+    np.testing.assert_allclose(two.plus[:, :101] + [[0.0], [1.0]], two.plus[:, 100:],
+                               atol=1e-12)
