@@ -1,7 +1,7 @@
 // Injected into a copy of the Snakemake report by tests/test_report.py: shows every result
 // as a reader would (the report app's own setView / showResultInfo), records what the
 // browser rendered (the decoded size of each image, the tables of each HTML page, whether
-// the caption is on screen) and appends it to the DOM as JSON in <pre id="probe">.
+// the caption is on screen) and appends it to the DOM as JSON, in a pre element "probe".
 window.addEventListener("load", async () => {
   const wait = (ms) => new Promise((done) => setTimeout(done, ms));
   const text = (html) => new DOMParser().parseFromString(html, "text/html").body.textContent;
@@ -13,6 +13,9 @@ window.addEventListener("load", async () => {
   };
   const out = {};
   try {
+    for (let i = 0; i < 100 && typeof app === "undefined"; i++) {
+      await wait(100);  // React renders the app (and sets the global app) asynchronously
+    }
     for (const [path, entry] of Object.entries(results)) {
       const rec = {mime: entry.mime_type, caption: squash(text(entry.caption))};
       if (entry.mime_type.startsWith("image/")) {

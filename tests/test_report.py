@@ -133,9 +133,9 @@ def test_report_renders_every_figure_and_the_validation_table_in_chromium(quick,
     probe.write_text(page[:at] + f"<script>{PROBE.read_text()}</script>" + page[at:],
                      encoding="utf-8")
     run = _headless(browser, "--dump-dom", probe.as_uri())
-    found = re.search(r'<pre id="probe">(.*?)</pre>', run.stdout, re.S)
+    found = re.findall(r'<pre id="probe">(\{.*?\})</pre>', run.stdout, re.S)
     assert found, f"the probe did not run: {run.stderr[-2000:]}"
-    shown = json.loads(html.unescape(found.group(1)))
+    shown = json.loads(html.unescape(found[-1]))
     assert "error" not in shown, shown.get("error")
     workdir = quick["workdir"]
     for k in COARSE["figures"]:
