@@ -26,8 +26,6 @@ from vpswim.table import ForceTable, TableError, assemble_table, point_record
 BUILT = {"n": (1.0,), "Bi": (0.5, 8.0), "delta": (0.0, 0.4, math.pi / 2)}
 #: Re-solved points per table, and the recorded solve time they may take in all.
 SAMPLE, BUDGET_S = 6, 30.0
-#: Agreement floor where a point has no error bar (a re-solve with unchanged code agrees).
-FLOOR = 1e-6
 
 
 @pytest.fixture(scope="module")
@@ -71,29 +69,31 @@ def test_shipped_solver_revision_is_current(table_under_test):
 
 def test_shipped_points_re_solve_within_their_error_bars(table_under_test):
     ds = table_under_test
-    method, resolution = ds.attrs["method"], shipped.solver_resolution(ds)
-    seconds = ds["seconds"].values
-    cheap = np.argwhere(seconds <= np.median(seconds))
-    rng = np.random.default_rng(20220048)  # fixed: the same sample every run
-    picked = cheap[rng.permutation(len(cheap))[:SAMPLE]]
-    assert seconds[tuple(picked.T)].sum() <= BUDGET_S
-    for i, j, k in picked:
-        n, Bi, delta = (float(ds[c].values[x]) for c, x in zip(("n", "Bi", "delta"), (i, j, k),
-                                                                strict=True))
-        sol = solve_cylinder(n, Bi, delta, method=method, resolution=resolution)
-        assert sol.converged, (n, Bi, delta, sol.reason)
-        for name, value in (("Fx", sol.Fx), ("Fz", sol.Fz)):
-            stored = float(ds[name].values[i, j, k])
-            bar = float(ds[f"{name}_error"].values[i, j, k])
-            bar = abs(bar) if np.isfinite(bar) and bar != 0 else 0.0
-            assert abs(value - stored) <= bar + FLOOR * abs(stored) + 1e-12, (
-                f"{name} at (n, Bi, delta) = ({n:g}, {Bi:g}, {delta:.6g}): re-solved {value:.8g}, "
-                f"shipped {stored:.8g} +- {bar:.3g}")
+    picked = shipped.sample_points(ds, SAMPLE)  # fixed seed: the same sample every run
+    assert picked and len(set(picked)) == len(picked) <= SAMPLE
+    assert sum(float(ds["seconds"].values[p]) for p in picked) <= BUDGET_S
+    assert shipped.disagreements(ds, picked) == []
+
+
+def test_a_force_off_by_more_than_its_error_bar_is_reported(built_table):
+    ds = read_netcdf(built_table)
+    (i, j, k), = shipped.sample_points(ds, 1)
+    fx, bar = ds["Fx"].values.copy(), float(np.nan_to_num(ds["Fx_error"].values[i, j, k]))
+    fx[i, j, k] += 2.0 * bar + 1e-3 * abs(fx[i, j, k]) + 1e-9
+    report = shipped.disagreements(ds.assign(Fx=(ds["Fx"].dims, fx)), [(i, j, k)])
+    assert len(report) == 1 and report[0].startswith("Fx at (n, Bi, delta)")
+
+
+def test_ship_refuses_a_table_the_installed_solver_does_not_reproduce(tmp_path):
+    source = _certified_copy(tmp_path)  # synthetic forces labelled conic
+    with pytest.raises(TableError, match="does not reproduce .* sampled forces"):
+        shipped.ship(source, tmp_path / "shipped.nc", verify=1)
+    assert not (tmp_path / "shipped.nc").exists()
 
 
 def test_ship_compresses_losslessly_and_records_the_solver(tmp_path):
     source = _certified_copy(tmp_path)
-    ds = shipped.ship(source, tmp_path / "shipped.nc")
+    ds = shipped.ship(source, tmp_path / "shipped.nc", verify=0)
     back = read_netcdf(tmp_path / "shipped.nc")
     original = read_netcdf(source)
     for name in original.variables:
@@ -108,7 +108,7 @@ def test_ship_compresses_losslessly_and_records_the_solver(tmp_path):
 def test_ship_refuses_an_uncertified_table_and_writes_nothing(tmp_path):
     source = _certified_copy(tmp_path, unconverged=[(0, 1, 2)])
     with pytest.raises(TableError, match=r"1 of 6 points are not certified.*\(1, 4, 1\)"):
-        shipped.ship(source, tmp_path / "shipped.nc")
+        shipped.ship(source, tmp_path / "shipped.nc", verify=0)
     assert not (tmp_path / "shipped.nc").exists()
     assert not list(tmp_path.glob(".*.tmp"))
 
@@ -117,7 +117,7 @@ def test_ship_refuses_a_table_without_a_solver_method(tmp_path):
     ds = synthetic_table(n_values=(1.0,), Bi_values=(1.0, 4.0), delta_values=(0.0, 1.0))
     source = write_netcdf_atomic(ds, tmp_path / "table.nc")  # method "synthetic"
     with pytest.raises(TableError, match="method must be one of"):
-        shipped.ship(source, tmp_path / "shipped.nc")
+        shipped.ship(source, tmp_path / "shipped.nc", verify=0)
 
 
 def test_default_table_is_the_shipped_one(built_table, monkeypatch):
@@ -151,11 +151,12 @@ def test_cli_without_a_shipped_table_says_how_to_make_one(tmp_path, monkeypatch,
 
 def test_cli_table_ship(tmp_path, capsys):
     source = _certified_copy(tmp_path)
-    out = _json(capsys, ["table", "ship", str(source), "--to", str(tmp_path / "s.nc"), "--json"])
+    out = _json(capsys, ["table", "ship", str(source), "--to", str(tmp_path / "s.nc"),
+                         "--verify", "0", "--json"])
     assert out["path"] == str(tmp_path / "s.nc") and out["bytes"] > 0
     assert out["solver revision"] == solver_revision("conic")
     bad = _certified_copy(tmp_path, unconverged=[(0, 0, 1)])
-    assert main(["table", "ship", str(bad), "--to", str(tmp_path / "t.nc")]) == 2
+    assert main(["table", "ship", str(bad), "--to", str(tmp_path / "t.nc"), "--verify", "0"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "not certified" in err[0]
     assert not (tmp_path / "t.nc").exists()

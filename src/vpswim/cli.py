@@ -54,6 +54,8 @@ def _parser() -> argparse.ArgumentParser:
         "ship", help="ship a finished run's force table (every point certified) with vpswim")
     ship.add_argument("table", help="the table to ship, e.g. results/table.nc")
     ship.add_argument("--to", default=None, help="destination (default: the package's data)")
+    ship.add_argument("--verify", type=int, default=3,
+                      help="cheap points re-solved first, which must agree (0: none)")
     ship.add_argument("--json", action="store_true", help="one JSON object on one line")
     return p
 
@@ -137,7 +139,7 @@ def _table_ship(args: argparse.Namespace) -> dict:
     from vpswim.shipped import provenance_summary, ship, shipped_path
 
     dest = Path(args.to) if args.to else shipped_path()
-    ds = ship(args.table, dest)
+    ds = ship(args.table, dest, verify=int(require_range("--verify", args.verify, 0)))
     return {"path": str(dest), "bytes": dest.stat().st_size, **provenance_summary(ds)}
 
 

@@ -30,6 +30,9 @@ HOW_TO_SHIP = ("build one with `snakemake -j2` and ship it with "
                "`vpswim table ship results/table.nc`")
 #: NetCDF compression of every variable of the shipped table (lossless).
 COMPRESSION = {"zlib": True, "complevel": 9, "shuffle": True}
+#: Cheap points that :func:`ship` re-solves before it records the solver's revision, the
+#: seed of their sample, and the agreement required where a force has no error bar.
+VERIFY, SAMPLE_SEED, FLOOR = 3, 20220048, 1e-6
 #: The three regimes of §2.1 over which the provenance reports the largest error bar.
 REGIMES = ("viscous (Bi < 1)", "reorientation window (Bi >= 1, s <= beta)",
            "plastic (Bi >= 1, s > beta)")
@@ -79,10 +82,45 @@ def solver_resolution(ds: xr.Dataset) -> str | int:
     return int(text) if text.isdigit() else text
 
 
-def ship(source: str | os.PathLike, dest: str | os.PathLike | None = None) -> xr.Dataset:
+def sample_points(ds: xr.Dataset, count: int, seed: int = SAMPLE_SEED) -> list[tuple[int, ...]]:
+    """``count`` indices (i_n, i_Bi, i_delta) drawn with ``seed`` from the cheap points, those
+    whose recorded solve time is at most the median: the same sample for the same table."""
+    seconds = ds["seconds"].values
+    cheap = np.argwhere(seconds <= np.median(seconds))
+    picked = cheap[np.random.default_rng(seed).permutation(len(cheap))[:count]]
+    return [tuple(int(x) for x in p) for p in picked]
+
+
+def disagreements(ds: xr.Dataset, points: list[tuple[int, ...]]) -> list[str]:
+    """Re-solve ``points`` of ``ds`` at its method and resolution; one line per force that
+    differs from the table by more than its error bar (``F_error``; none: FLOOR |F|)."""
+    from vpswim.cylinder import solve_cylinder
+
+    method, resolution = str(ds.attrs["method"]), solver_resolution(ds)
+    out = []
+    for idx in points:
+        n, Bi, delta = (float(ds[c].values[i]) for c, i in zip(("n", "Bi", "delta"), idx,
+                                                                strict=True))
+        sol = solve_cylinder(n, Bi, delta, method=method, resolution=resolution)
+        for name in ("Fx", "Fz"):
+            stored, bar = float(ds[name].values[idx]), float(ds[f"{name}_error"].values[idx])
+            bar = abs(bar) if np.isfinite(bar) else 0.0
+            value = float(getattr(sol, name))
+            if not sol.converged or abs(value - stored) > bar + FLOOR * abs(stored):
+                out.append(f"{name} at (n, Bi, delta) = ({n:g}, {Bi:g}, {delta:.6g}): "
+                           f"re-solved {value:.8g} ({sol.reason}), table {stored:.8g} +- "
+                           f"{bar:.3g}")
+    return out
+
+
+def ship(source: str | os.PathLike, dest: str | os.PathLike | None = None, *,
+         verify: int = VERIFY) -> xr.Dataset:
     """Write the table ``source`` (a finished run's results/table.nc) as the shipped table.
 
-    The copy is compressed (:data:`COMPRESSION`, lossless) and gains the attributes
+    ``verify`` cheap points (:func:`sample_points`) are re-solved first by the installed
+    solver, which must reproduce them within their error bars (:func:`disagreements`), so
+    that the revision recorded is that of the solver that made the table. The copy is
+    compressed (:data:`COMPRESSION`, lossless) and gains the attributes
     ``solver_revision``, ``solver_settings`` (JSON) and ``shipped`` (UTC time); it is written
     atomically to ``dest`` (default :func:`shipped_path`).
 
@@ -90,7 +128,8 @@ def ship(source: str | os.PathLike, dest: str | os.PathLike | None = None) -> xr
     ------
     TableError
         If ``source`` breaks the schema, has a point with ``converged == 0`` (naming how
-        many and the first), or lacks the ``method`` and ``resolution`` of a cylinder solver.
+        many and the first), lacks the ``method`` and ``resolution`` of a cylinder solver,
+        or is not reproduced by the installed solver.
     """
     from vpswim.cylinder import METHODS, solver_revision, solver_settings
     from vpswim.io import read_netcdf, write_netcdf_atomic
@@ -109,6 +148,11 @@ def ship(source: str | os.PathLike, dest: str | os.PathLike | None = None) -> xr
     if method not in METHODS or resolution == "":
         raise TableError(f"{source}: attribute method must be one of {', '.join(METHODS)} and "
                          f"resolution set; got method={method!r}, resolution={resolution!r}")
+    differ = disagreements(ds, sample_points(ds, verify))
+    if differ:
+        raise TableError(f"{source}: the installed {method} solver does not reproduce "
+                         f"{len(differ)} sampled forces (first: {differ[0]}); rebuild the table "
+                         "with this vpswim before shipping it")
     ds.attrs.update(solver_revision=solver_revision(method),
                     solver_settings=json.dumps(solver_settings(method, resolution),
                                                sort_keys=True, default=str),
@@ -170,6 +214,7 @@ def provenance_summary(ds: xr.Dataset) -> dict[str, str]:
     return out
 
 
-__all__ = ["COMPRESSION", "HOW_TO_SHIP", "NoShippedTable", "REGIMES", "SHIPPED",
-           "default_table", "largest_error_bars", "load_shipped", "provenance_summary",
-           "require_shipped", "ship", "shipped_path", "solver_resolution"]
+__all__ = ["COMPRESSION", "FLOOR", "HOW_TO_SHIP", "NoShippedTable", "REGIMES", "SHIPPED",
+           "default_table", "disagreements", "largest_error_bars", "load_shipped",
+           "provenance_summary", "require_shipped", "sample_points", "ship", "shipped_path",
+           "solver_resolution"]
