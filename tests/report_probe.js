@@ -1,7 +1,8 @@
 // Injected into a copy of the Snakemake report by tests/test_report.py: shows every result
 // as a reader would (the report app's own setView / showResultInfo), records what the
-// browser rendered (the decoded size of each image, the tables of each HTML page, whether
-// the caption is on screen) and appends it to the DOM as JSON, in a pre element "probe".
+// browser rendered (each image's decoded size and share of opaque pixels, the tables of each
+// HTML page, whether the caption is on screen) and appends it to the DOM as JSON, in a pre
+// element "probe".
 window.addEventListener("load", async () => {
   const wait = (ms) => new Promise((done) => setTimeout(done, ms));
   const text = (html) => new DOMParser().parseFromString(html, "text/html").body.textContent;
@@ -27,6 +28,18 @@ window.addEventListener("load", async () => {
         }
         rec.width = img ? img.naturalWidth : 0;
         rec.height = img ? img.naturalHeight : 0;
+        rec.opaque = 0;  // share of decoded pixels drawn: a truncated PNG leaves the rest clear
+        if (rec.width > 0) {
+          const canvas = document.createElement("canvas");
+          canvas.width = rec.width;
+          canvas.height = rec.height;
+          const context = canvas.getContext("2d");
+          context.drawImage(img, 0, 0);
+          const alpha = context.getImageData(0, 0, rec.width, rec.height).data;
+          let drawn = 0;
+          for (let i = 3; i < alpha.length; i += 4) drawn += alpha[i] === 255;
+          rec.opaque = drawn / (alpha.length / 4);
+        }
       } else {
         app.setView({content: "html", contentPath: entry.data_uri, resultPath: path});
         await wait(300);

@@ -141,6 +141,7 @@ def test_report_renders_every_figure_and_the_validation_table_in_chromium(quick,
     for k in COARSE["figures"]:
         path = f"results/figures/fig{k}.png"
         assert (shown[path]["width"], shown[path]["height"]) == _png_size(workdir / path), path
+        assert shown[path]["opaque"] == 1.0, path  # every row decoded (figures are opaque)
         assert shown[path]["caption_shown"], path
     n_checks = len((workdir / "results" / "validation.csv").read_text().splitlines()) - 1
     validation = shown["results/report/validation.html"]
