@@ -84,6 +84,12 @@ properties:
       - enum: [coarse, default, paper]
       - {type: integer, minimum: 4, maximum: 4096}
     default: default
+  table:
+    description: >
+      Where results/table.nc comes from: build (solve every point of grid, then gather) or
+      shipped (the table shipped with vpswim, vpswim.shipped: no solves; grid is unused).
+    enum: [build, shipped]
+    default: build
   force_law:
     description: Force law of the sweeps, the gathered table or Newtonian (2.7).
     enum: [table, newtonian]
@@ -164,6 +170,13 @@ properties:
     properties:
       n: {type: number, minimum: 0.2, maximum: 3}
       Bi: {type: number, exclusiveMinimum: 0, maximum: 65536}
+      resolution:
+        description: >
+          Solver resolution of the field solves (default: resolution); a finer grid than the
+          table's draws smoother fields and yield surfaces in figure 9 (a)-(d).
+        anyOf:
+          - enum: [coarse, default, paper]
+          - {type: integer, minimum: 4, maximum: 4096}
       two_delta_over_pi:
         type: array
         uniqueItems: true
