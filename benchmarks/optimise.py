@@ -2,8 +2,8 @@
 
 Run ``python benchmarks/optimise.py [--table results/table.nc] [--n 0.5,1,2]
 [--B_s 0.01,1,100,1000] [--modes 8] [--rho 2]``. Without ``--table`` a synthetic table
-(tests/synthetic.py) stands in. Writes ``results/benchmarks/optimise.json`` (every record)
-and ``optimise.md`` (the summary), each atomically.
+(tests/synthetic.py) stands in. Prints a summary and writes it, with every record, to
+``results/benchmarks/optimise.json``.
 
 Measured: the Newtonian optimum (2.7) per M against Lighthill's sawtooth (goal: within 0.5 %);
 per (n, B_s) with the table law eta_opt, its margin over the best paper gait (unbounded and
@@ -16,7 +16,6 @@ the burrowing prediction min Q s.t. (3.18); and the figure-10 set of the default
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -25,6 +24,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
+from _output import write_result  # noqa: E402
 from synthetic import synthetic_table  # noqa: E402
 
 from vpswim.forcelaw import NewtonianLaw  # noqa: E402
@@ -35,7 +35,6 @@ from vpswim.optimise import (  # noqa: E402
     optimise,
 )
 from vpswim.table import ForceTable  # noqa: E402
-from vpswim.validation.report import write_text_atomic  # noqa: E402
 
 #: Jobs of the default config's optimise section (3 n x 6 B_s).
 DEFAULT_JOBS = 18
@@ -131,7 +130,6 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--modes", type=int, default=8)
     p.add_argument("--rho", type=float, default=2.0)
     p.add_argument("--newtonian-modes", default="2,4,8,16")
-    p.add_argument("--out", default="results/benchmarks/optimise")
     args = p.parse_args(argv)
     law = (ForceTable.from_netcdf(args.table) if args.table
            else ForceTable(synthetic_table()))
@@ -140,10 +138,9 @@ def main(argv: list[str] | None = None) -> int:
     prediction = 1.0 / minimum_burrowing_arclength(args.modes, args.rho)[0]
     record = {"table": args.table, "modes": args.modes, "rho": args.rho,
               "newtonian": newt, "table_law": rows, "burrowing_prediction": prediction}
-    write_text_atomic(json.dumps(record, indent=1) + "\n", args.out + ".json")
     text = summary(args, newt, rows, prediction)
-    write_text_atomic(text, args.out + ".md")
     print(text)
+    write_result(__file__, {**record, "summary": text})
     return 0
 
 
