@@ -1,5 +1,5 @@
 # The paper's quantitative claims checked against the force table and the swimmer sweeps
-# (issue 6): vpswim.validation renders results/validation.md and results/validation.csv.
+# vpswim.validation renders results/validation.md and results/validation.csv.
 
 
 rule validation:

@@ -56,9 +56,7 @@ QUADRATURE = "diagonal"
 #: grid's program (tests/test_conic.py); "diagonal" is not, on a half grid.
 FORE_AFT_QUADRATURE = "quarter"
 #: Richardson extrapolation from three nested grids: the observed order clipped to
-#: ORDER_RANGE, RICHARDSON_ORDER where the differences do not shrink
-#: (benchmarks/preset_accuracy.py).
-RICHARDSON_ORDER = 1.5
+#: ORDER_RANGE (benchmarks/preset_accuracy.py).
 ORDER_RANGE = (1.5, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson`` adds the
 #: 1/2 and 1/4 grids on the same R (errors: benchmarks/cylinder.py, preset_accuracy.py).
@@ -242,15 +240,13 @@ def settings(resolution: str | int) -> dict:
     extrapolation's order range (the workflow reuses a cached point only if they match)."""
     return {"spec": _spec(resolution), "probe": PROBE, "margin": MARGIN,
             "r_probe_min": R_PROBE_MIN, "grow": [GROW, MAX_GROW],
-            "edge": [S_EDGE, R_EDGE, EDGE_BAND, EDGE_RADIAL, "n >= 1"],
+            "edge": [S_EDGE, R_EDGE, EDGE_BAND, EDGE_RADIAL],
             "shrink": SHRINK,
             "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL,
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
                     MIN_TOL],
-            "gap_tol": [GAP_TOL, "retry refined"], "inside": "r_y < R",
-            "fore_aft": ["delta = pi/2 on theta in [0, pi/2]", FORE_AFT_QUADRATURE],
-            "richardson_order": [RICHARDSON_ORDER, *ORDER_RANGE, "monotone only",
-                                 "D from F"],
+            "gap_tol": GAP_TOL, "fore_aft_quadrature": FORE_AFT_QUADRATURE,
+            "richardson_order": list(ORDER_RANGE),
             "linear_window": [linear_window.S_OVERLAP, linear_window.DELTA_OVERLAP,
                               linear_window.DEGREE]}
 
