@@ -1,6 +1,6 @@
 """Pages of the workflow's HTML report (``snakemake --report results/report.html``).
 
-The report shows figures 2-9 with captions (workflow/report/fig<N>.rst), the validation
+The report shows figures 2-10 with captions (workflow/report/fig<N>.rst), the validation
 table and the force table's provenance. The captions list the checks of
 results/validation.csv whose source names their figure, with pass/fail:
 :class:`ValidationResults` reads that file when Snakemake renders the captions (after the
@@ -19,7 +19,7 @@ from pathlib import Path
 
 #: The report's category of each figure: the cylinder problem (§2.1, App. A) or the swimmer (§3).
 CATEGORY = {2: "cylinder", 3: "swimmer", 4: "swimmer", 5: "swimmer", 6: "swimmer",
-            7: "swimmer", 8: "cylinder", 9: "cylinder"}
+            7: "swimmer", 8: "cylinder", 9: "cylinder", 10: "swimmer"}
 _FIGURE = re.compile(r"\bfigure\s+(\d+)", re.IGNORECASE)
 #: Characters with a meaning in reStructuredText inline text (|x| substitutes, *x* emphasises).
 _RST_SPECIAL = re.compile(r"([\\*|_`])")

@@ -1,4 +1,4 @@
-# The HTML report, `snakemake --report results/report.html` after a run: figures 2-9 with
+# The HTML report, `snakemake --report results/report.html` after a run: the figures with
 # their captions (workflow/report/fig<N>.rst, which list the checks of
 # results/validation.csv naming the figure, with pass/fail), the validation table and the
 # force table's provenance (results/report/*.html), in the categories cylinder, swimmer
@@ -10,6 +10,11 @@ from vpswim import htmlreport
 report: "../report/workflow.rst"
 
 
+# Every figure among the targets, the paper's and any later ones (figure 10, optimise.smk).
+FIGURE_NUMBERS = sorted(int(t[len("results/figures/fig"):-len(".png")]) for t in TARGETS
+                        if t.startswith("results/figures/fig") and t.endswith(".png"))
+
+
 rule report_pages:
     input:
         figures=[
@@ -18,7 +23,7 @@ rule report_pages:
                 caption=f"../report/fig{k}.rst",
                 category=htmlreport.CATEGORY[k],
             )
-            for k in sorted(config["figures"])
+            for k in FIGURE_NUMBERS
         ],
         table="results/table.nc",
         validation="results/validation.csv",
