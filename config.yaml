@@ -5,6 +5,7 @@
 method: conic          # cylinder solver: conic (fast) or alg2 (the paper's method)
 resolution: default    # coarse | default | paper | integer; failures retry one preset finer
 force_law: table       # sweeps use the gathered force table (or newtonian, (2.7), n = 1 only)
+table: build           # build: solve the force table; shipped: use the one shipped with vpswim
 figures: [2, 3, 4, 5, 6, 7, 8, 9]
 
 grid:                  # the force table: one solve per (n, Bi, delta)

@@ -179,12 +179,17 @@ def test_outer_radius_hugs_the_window_sheath() -> None:
 
 def test_force_angle_does_not_overshoot_at_the_window_edge() -> None:
     """n = 1/2, Bi = 4096: across the window's outer edge (s = alpha_n Bi^(2/(n+1)) delta =
-    4.3 ... 50) |Fx/Fz| rises monotonically to its plateau (figure 8). With R set from the
-    probe's thin sheath (R = 1.01) delta = 1.15e-5 gave 4.38 against 2.16-2.18 around it."""
-    ratio = [abs(sol.Fx / sol.Fz) for sol in
-             (_solve(0.5, 4096.0, d) for d in (5.09101057817814e-06, 1.1486983549970341e-05,
-                                              2.5918388707121715e-05, 5.848035476425729e-05))]
-    assert all(b >= a for a, b in zip(ratio, ratio[1:], strict=False)), ratio
+    4.3 ... 50) |Fx/Fz| rises monotonically to its plateau (figure 8), within the solutions'
+    own error bars (the edge at n = 1/2 is not converged on any preset, docs/validation.md).
+    With R set from the probe's thin sheath (R = 1.01) delta = 1.15e-5 gave 4.38 against
+    2.16-2.18 around it."""
+    sols = [_solve(0.5, 4096.0, d) for d in (5.09101057817814e-06, 1.1486983549970341e-05,
+                                            2.5918388707121715e-05, 5.848035476425729e-05)]
+    ratio = [abs(s.Fx / s.Fz) for s in sols]
+    bar = [r * (s.Fx_error / abs(s.Fx) + s.Fz_error / abs(s.Fz)) for r, s in zip(ratio, sols,
+                                                                                 strict=True)]
+    assert all(r2 + e2 >= r1 - e1 for r1, r2, e1, e2 in zip(ratio, ratio[1:], bar, bar[1:],
+                                                            strict=False)), (ratio, bar)
     assert max(ratio) < 2.4
 
 
