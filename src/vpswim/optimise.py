@@ -296,11 +296,7 @@ def start_shapes(modes: int) -> dict[str, np.ndarray]:
               "triangle": saw * (1.0 - (j - 1) / modes)}
     if modes > 1:
         shapes["flattened"] = np.where(j == 1, 1.0, np.where(j == 2, 0.5, 0.0))
-    out: dict[str, np.ndarray] = {}
-    for name, s in shapes.items():  # for M = 1 they are all the sinusoid
-        if not any(np.allclose(s / slopes_norm(s), v) for v in out.values()):
-            out[name] = s / slopes_norm(s)
-    return out
+    return {k: v / slopes_norm(v) for k, v in shapes.items()}
 
 
 def slopes_norm(s: np.ndarray) -> float:
@@ -450,8 +446,10 @@ def optimise(
     shapes = start_shapes(modes)
     burrow = slopes_of(minimum_burrowing_arclength(modes, rho, lam)[1])
     shapes["burrowing"] = burrow / slopes_norm(burrow)
-    scored = []
+    scored: list[tuple[float, str, np.ndarray]] = []
     for label, unit in shapes.items():
+        if any(np.allclose(unit, s / slopes_norm(s)) for _, _, s in scored):
+            continue  # for M = 1 every family is the sinusoid
         shape = gait(unit)
         a_max = A_MAX if rho == 0.0 else _amplitude_limit(shape, kappa_max)
         a, eta = _best_amplitude(shape, swimmers, a_max)
