@@ -44,7 +44,7 @@ sweeps:
     B_s: [5, 50, 1000]
     a: {log: {min: 1.0e-2, max: 0.5, count: 5}}
 
-optimise:              # one cheap job: figure 10 and the optimiser end to end
+optimise:              # one cheap job (one mode: the sinusoid and its amplitude): figure 10 end to end
   n: [1]
   B_s: [1000]
-  modes: 2
+  modes: 1
