@@ -1,4 +1,5 @@
-"""The ``vpswim`` command: ``vpswim swim``, ``vpswim cylinder`` and ``vpswim optimise``.
+"""The ``vpswim`` command: ``vpswim swim``, ``vpswim cylinder``, ``vpswim optimise`` and
+``vpswim table ship``.
 
 Bad input exits with status 2 and one line naming the argument and its
 allowed range; ``--json`` prints one JSON object on one line.
@@ -35,7 +36,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--a", type=float, required=True, help="amplitude / wavelength, > 0")
     s.add_argument("--n", type=float, default=1.0, help="power-law index, > 0")
     s.add_argument("--Bs", type=float, default=0.0, help="swimmer Bingham number (2.11), >= 0")
-    s.add_argument("--forces", default="newtonian", help="newtonian | PATH.nc (a force table)")
+    s.add_argument("--forces", default="default",
+                   help="default (the shipped table) | newtonian | PATH.nc (a force table)")
     s.add_argument("--json", action="store_true", help="one JSON object on one line")
 
     c = sub.add_parser("cylinder", help="drag on a cylinder moving at angle delta to its axis")
@@ -47,6 +49,15 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--tol", type=float, default=None, help="convergence tolerance")
     c.add_argument("--json", action="store_true", help="one JSON object on one line")
     c.add_argument("--fields", default=None, help="write the fields to this NetCDF file")
+
+    t = sub.add_parser("table", help="the force table shipped with vpswim")
+    ship = t.add_subparsers(dest="action", required=True, parser_class=_Parser).add_parser(
+        "ship", help="ship a finished run's force table (every point certified) with vpswim")
+    ship.add_argument("table", help="the table to ship, e.g. results/table.nc")
+    ship.add_argument("--to", default=None, help="destination (default: the package's data)")
+    ship.add_argument("--verify", type=int, default=3,
+                      help="cheap points re-solved first, which must agree (0: none)")
+    ship.add_argument("--json", action="store_true", help="one JSON object on one line")
     _add_optimise(sub)
     return p
 
@@ -61,13 +72,21 @@ def _add_optimise(sub) -> None:
     o.add_argument("--wavelength-over-radius", type=float, default=40.0,
                    help="lambda / R, the scale of the curvature bound (figure 6: 40)")
     o.add_argument("--forces", default="default",
-                   help="default (results/table.nc) | PATH.nc | newtonian")
+                   help="default (the shipped table) | PATH.nc | newtonian")
     o.add_argument("--json", action="store_true", help="one JSON object on one line")
 
 
 def _force_law(spec: str, n: float, B_s: float):
-    """The force law named on the command line: ``newtonian`` or a table path."""
+    """The force law named on the command line: ``default``, ``newtonian`` or a table path."""
     from vpswim.forcelaw import NewtonianLaw
+
+    if spec == "default":
+        from vpswim.shipped import default_table
+
+        try:
+            return default_table()
+        except ParameterError as exc:
+            raise ParameterError(f"--forces default: {exc} (or pass --forces PATH.nc)") from None
 
     if spec == "newtonian":
         if n != 1.0:
@@ -77,7 +96,8 @@ def _force_law(spec: str, n: float, B_s: float):
 
     path = Path(spec)
     if not path.is_file():
-        raise ParameterError(f"--forces must be 'newtonian' or a table file; got {spec!r}")
+        raise ParameterError(
+            f"--forces must be 'default', 'newtonian' or a table file; got {spec!r}")
     try:
         return ForceTable.from_netcdf(path)
     except (TableError, OSError, ValueError) as exc:
@@ -140,7 +160,7 @@ def _optimise(args: argparse.Namespace) -> dict:
     rho = require_range("--min-curvature-radius", args.min_curvature_radius, 0.0, 1e3)
     lam = require_range("--wavelength-over-radius", args.wavelength_over_radius, 1.0,
                         lo_open=True)
-    law = _force_law("results/table.nc" if args.forces == "default" else args.forces, n, B_s)
+    law = _force_law(args.forces, n, B_s)
     opt = optimise(n, B_s, law, modes=int(modes), rho=rho, wavelength_over_radius=lam,
                    progress=lambda line: print(line, file=sys.stderr, flush=True))
     out = {"eta": opt.eta, "a": opt.a, "W_s": opt.W_s, "P": opt.P, "Q": opt.Q,
@@ -153,6 +173,14 @@ def _optimise(args: argparse.Namespace) -> dict:
     out["margin"] = opt.margin
     out["margin_feasible"] = opt.margin_feasible
     return out
+
+
+def _table_ship(args: argparse.Namespace) -> dict:
+    from vpswim.shipped import provenance_summary, ship, shipped_path
+
+    dest = Path(args.to) if args.to else shipped_path()
+    ds = ship(args.table, dest, verify=int(require_range("--verify", args.verify, 0)))
+    return {"path": str(dest), "bytes": dest.stat().st_size, **provenance_summary(ds)}
 
 
 def _print(result: dict, as_json: bool) -> None:
@@ -180,7 +208,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit status."""
     try:
         args = _parser().parse_args(argv)
-        result = {"swim": _swim, "cylinder": _cylinder, "optimise": _optimise}[args.command](args)
+        result = {"swim": _swim, "cylinder": _cylinder, "optimise": _optimise,
+                  "table": _table_ship}[args.command](args)
     except ParameterError as exc:
         print(f"vpswim: error: {exc}", file=sys.stderr)
         return 2

@@ -1,5 +1,5 @@
 # The paper's quantitative claims checked against the force table and the swimmer sweeps
-# (issue 6): vpswim.validation renders results/validation.md and results/validation.csv.
+# vpswim.validation renders results/validation.md and results/validation.csv.
 
 
 rule validation:
@@ -19,3 +19,7 @@ rule validation:
 
 
 TARGETS += ["results/validation.md", "results/validation.csv"]
+
+
+# The HTML report's pages and the figures' captions.
+include: "report.smk"
