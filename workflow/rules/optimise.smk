@@ -45,7 +45,8 @@ rule figure10:
         expand("results/optimise/{name}.nc", name=list(OPTIMISE)),
     output:
         pdf="results/figures/fig10.pdf",
-        png="results/figures/fig10.png",
+        png=report("results/figures/fig10.png", caption="../report/fig10.rst",
+                   category="swimmer"),
     log:
         "logs/figures/fig10.log",
     params:
