@@ -123,3 +123,48 @@ def test_provenance_fields():
 
 def test_git_hash_outside_a_checkout_is_unknown(tmp_path):
     assert _git_hash(tmp_path) == "unknown"
+
+
+def _mode(path) -> int:
+    return os.stat(path).st_mode & 0o777
+
+
+@pytest.mark.parametrize("umask", [0o022, 0o027, 0o077])
+def test_every_writer_gives_the_usual_permissions(tmp_path, umask):
+    """NetCDF, text (validation.md/.csv), copies and figures: 0666 less the umask, as a
+    plain open() would make them (mkstemp alone makes 0600, unreadable to the group)."""
+    from matplotlib.figure import Figure
+
+    from vpswim.figures import save
+    from vpswim.io import copy_atomic, write_text_atomic
+    from vpswim.validation import write_text_atomic as report_writer
+
+    old = os.umask(umask)
+    try:
+        paths = [write_netcdf_atomic(_dataset(1.0), tmp_path / "a.nc"),
+                 write_text_atomic("x\n", tmp_path / "a.md"),
+                 report_writer("x\n", tmp_path / "validation.csv"),
+                 copy_atomic(tmp_path / "a.nc", tmp_path / "copy" / "b.nc")]
+        save(Figure(figsize=(1, 1)), tmp_path / "fig.pdf", tmp_path / "fig.png")
+        paths += [tmp_path / "fig.pdf", tmp_path / "fig.png"]
+    finally:
+        os.umask(old)
+    assert {p.name: _mode(p) for p in paths} == {p.name: 0o666 & ~umask for p in paths}
+    assert not list(tmp_path.rglob("*.tmp"))
+
+
+def test_text_and_copy_writes_are_atomic(tmp_path, monkeypatch):
+    from vpswim.io import copy_atomic, write_text_atomic
+
+    path = write_text_atomic("old\n", tmp_path / "a.md")
+
+    def refuse(src, dst):
+        raise PermissionError("no")
+
+    monkeypatch.setattr(os, "replace", refuse)
+    with pytest.raises(PermissionError):
+        write_text_atomic("new\n", path)
+    with pytest.raises(PermissionError):
+        copy_atomic(path, tmp_path / "b.md")
+    monkeypatch.undo()
+    assert os.listdir(tmp_path) == ["a.md"] and path.read_text() == "old\n"

@@ -1,19 +1,24 @@
 """NetCDF input/output that survives crashes, and provenance attributes.
 
-Every NetCDF file the package or the workflow writes goes through
-:func:`write_netcdf_atomic`: the data are written to a hidden temporary file
-in the destination folder, flushed to disk and renamed into place, so a run
-killed at any moment leaves either the old file or the complete new one,
-never a half-written one. (A hard kill may leave a ``.{name}.*.tmp`` file
-behind; it is never mistaken for an output.)
+Every file the package or the workflow writes goes through :func:`atomic_path`
+(NetCDF: :func:`write_netcdf_atomic`, text: :func:`write_text_atomic`, figures:
+:func:`vpswim.figures.save`): the data are written to a hidden temporary file in
+the destination folder, flushed to disk and renamed into place, so a run killed
+at any moment leaves either the old file or the complete new one, never a
+half-written one. (A hard kill may leave a ``.{name}.*.tmp`` file behind; it is
+never mistaken for an output.) Files get the usual permissions (0666 less the
+umask), so a shared results folder stays readable to the group.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import shutil
 import subprocess
 import tempfile
+from collections.abc import Iterator
 from datetime import UTC, datetime
 from functools import lru_cache
 from pathlib import Path
@@ -23,16 +28,15 @@ import xarray as xr
 from vpswim._checks import ParameterError
 
 
-def write_netcdf_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
-    """Write ``ds`` to ``path`` atomically: temp file, fsync, :func:`os.replace`.
+@contextlib.contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; once the block ends, move it into place.
 
-    The destination folder is created if needed. On any failure the temporary
-    file is removed and an existing file at ``path`` is left untouched.
-
-    Returns
-    -------
-    Path
-        The destination path.
+    The destination folder is created if needed. The temporary file gets the
+    permissions a plain ``open`` would give (0666 less the umask, not ``mkstemp``'s
+    0600), is flushed to disk and renamed over ``path`` (:func:`os.replace`). If the
+    block raises, the temporary file is removed and an existing ``path`` is left
+    untouched.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -40,8 +44,8 @@ def write_netcdf_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     os.close(fd)
     tmp = Path(tmp_name)
     try:
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual permissions
-        ds.to_netcdf(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())
+        yield tmp
         with open(tmp, "rb+") as fh:
             os.fsync(fh.fileno())
         os.replace(tmp, path)
@@ -49,7 +53,27 @@ def write_netcdf_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
         tmp.unlink(missing_ok=True)
         raise
     _fsync_dir(path.parent)
-    return path
+
+
+def write_netcdf_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write ``ds`` to ``path`` atomically (:func:`atomic_path`); return the path."""
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp)
+    return Path(path)
+
+
+def write_text_atomic(text: str, path: str | os.PathLike) -> Path:
+    """Write ``text`` (UTF-8) to ``path`` atomically (:func:`atomic_path`); return the path."""
+    with atomic_path(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+    return Path(path)
+
+
+def copy_atomic(source: str | os.PathLike, path: str | os.PathLike) -> Path:
+    """Copy the file ``source`` to ``path`` atomically (:func:`atomic_path`); return the path."""
+    with atomic_path(path) as tmp:
+        shutil.copyfile(source, tmp)
+    return Path(path)
 
 
 def _umask() -> int:

@@ -9,7 +9,6 @@ means every key with that prefix) and builds the figure with
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 from types import ModuleType
 
@@ -17,6 +16,7 @@ from matplotlib.figure import Figure
 
 from vpswim.figures import fig2, fig3, fig4, fig5, fig6, fig7, fig8, fig9
 from vpswim.figures._data import MissingInputError
+from vpswim.io import atomic_path
 
 FIGURES: dict[int, ModuleType] = {
     2: fig2, 3: fig3, 4: fig4, 5: fig5, 6: fig6, 7: fig7, 8: fig8, 9: fig9,
@@ -33,8 +33,9 @@ def save(
 ) -> None:
     """Write ``fig`` as a PDF (and a PNG at :data:`PNG_DPI`), each atomically.
 
-    Each file is written to a temporary file in its destination folder and renamed
-    into place, so an interrupted run never leaves a half-written figure.
+    Each file is written through :func:`vpswim.io.atomic_path` (a temporary file renamed
+    into place, with the usual permissions), so an interrupted run never leaves a
+    half-written figure.
     """
     _atomic_savefig(fig, Path(pdf_path), "pdf")
     if png_path is not None:
@@ -42,12 +43,5 @@ def save(
 
 
 def _atomic_savefig(fig: Figure, path: Path, fmt: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fig.savefig(fh, format=fmt, dpi=PNG_DPI)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format=fmt, dpi=PNG_DPI)

@@ -5,12 +5,12 @@ from __future__ import annotations
 import csv
 import io
 import math
-import os
-import tempfile
 from collections.abc import Mapping, Sequence
-from pathlib import Path
 
+from vpswim.io import write_text_atomic
 from vpswim.validation.check import GROUPS, Check
+
+__all__ = ["COLUMNS", "render_csv", "render_markdown", "summary", "write_text_atomic"]
 
 #: CSV columns, in order.
 COLUMNS = ("id", "group", "source", "statement", "ours", "paper", "tolerance", "status", "note")
@@ -68,20 +68,3 @@ def render_csv(checks: Sequence[Check]) -> str:
                          "" if math.isnan(c.paper) else repr(c.paper),
                          c.tolerance, c.status, c.note])
     return buf.getvalue()
-
-
-def write_text_atomic(text: str, path: str | os.PathLike) -> Path:
-    """Write ``text`` to a temporary file beside ``path`` and rename it into place."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
