@@ -23,7 +23,8 @@ import numpy as np
 import yaml
 
 from vpswim.cylinder import conic, solve_cylinder
-from vpswim.workflow_config import check_config, delta_values
+from vpswim.workflow.config import check_config
+from vpswim.workflow.grids import delta_values
 
 
 def timed(n: float, Bi: float, delta: float, method: str, resolution: str):

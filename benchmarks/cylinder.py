@@ -40,7 +40,8 @@ import time
 import yaml
 
 from vpswim.cylinder import METHODS, solve_cylinder
-from vpswim.workflow_config import check_config, points
+from vpswim.workflow.config import check_config
+from vpswim.workflow.grids import points
 
 #: name -> (n, Bi, delta)
 CASES: dict[str, tuple[float, float, float]] = {

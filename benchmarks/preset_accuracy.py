@@ -30,7 +30,8 @@ import numpy as np
 import yaml
 
 from vpswim.cylinder import conic, solve_cylinder
-from vpswim.workflow_config import check_config, delta_values
+from vpswim.workflow.config import check_config
+from vpswim.workflow.grids import delta_values
 
 DELTA_TARGETS = (math.pi / 2, 0.2, None, 1.15e-5)  # None: the window's centre
 

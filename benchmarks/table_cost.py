@@ -23,7 +23,9 @@ import numpy as np
 import yaml
 
 from vpswim.io import read_netcdf
-from vpswim.workflow_config import check_config, point_path, points, solve_point
+from vpswim.workflow.config import check_config
+from vpswim.workflow.grids import point_path, points
+from vpswim.workflow.solve import solve_point
 
 
 def main() -> None:

@@ -28,7 +28,8 @@ import yaml
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic
 from vpswim.cylinder.conic_program import solve_program
-from vpswim.workflow_config import check_config, delta_values
+from vpswim.workflow.config import check_config
+from vpswim.workflow.grids import delta_values
 
 
 def floats(text: str) -> list[float]:

@@ -24,7 +24,7 @@ import xarray as xr
 import yaml
 from workflow_copy import copy_workflow
 
-wc = pytest.importorskip("vpswim.workflow_config")
+wc = pytest.importorskip("vpswim.workflow.grids")
 
 ROOT = Path(__file__).resolve().parents[1]
 CLUSTER = ROOT / "tests" / "slurm" / "cluster.sh"
@@ -35,7 +35,7 @@ PLUGIN = "snakemake-executor-plugin-slurm==2.8.0"
 #: Wall-clock limit of one Snakemake run (seconds), enforced with `timeout -k`.
 RUN_LIMIT = 900
 #: Rules that must run on the submit host (`localrules:` in the Snakefile).
-LOCAL_RULES = {"gather", "sweep", "figure", "validation", "all"}
+LOCAL_RULES = {"gather", "publish", "sweep", "figure", "validation", "all"}
 #: Table variables that are results of the solves (not wall times).
 RESULTS = ("Fx", "Fz", "D", "energy_gap", "converged", "iterations", "r_yield", "R_outer")
 
@@ -75,8 +75,9 @@ def _stop(proc: subprocess.Popen) -> None:
 
 def _coarse_config(workdir: Path) -> dict:
     """The coarse config with the schema's defaults filled in."""
-    schema = workdir / "workflow" / "schemas" / "config.schema.yaml"
-    return wc.check_config(yaml.safe_load((workdir / COARSE).read_text()), schema)
+    from vpswim.workflow.config import check_config
+
+    return check_config(yaml.safe_load((workdir / COARSE).read_text()))
 
 
 def _failed(proc: subprocess.CompletedProcess) -> str:

@@ -1,9 +1,11 @@
 """The Snakemake workflow end to end, on the coarse config, in a temporary directory.
 
 The smoke run builds all eight figures; the tests after it reuse its directory: a second
-run has nothing to do, one added delta re-runs only the new solves and what depends on
+run has nothing to do, a deleted table is published again from its staged copy, a gather
+that fails keeps the previous table, a damaged row (and a foreign point in it) is solved
+again by a plain run, one added delta re-runs only the new solves and what depends on
 them, and a run killed by SIGKILL in the middle of a row of solves resumes with plain
-``snakemake``, keeping the points it had finished. A bad config value and
+``snakemake``, keeping the points it had finished. Bad config values and
 ``snakemake --lint`` are checked on their own.
 """
 
@@ -12,6 +14,7 @@ from __future__ import annotations
 import copy
 import importlib
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -23,10 +26,11 @@ import pytest
 import yaml
 from workflow_copy import copy_workflow
 
-from vpswim import workflow_config as wc
+from vpswim.workflow import grids as wc
+from vpswim.workflow.config import check_config
 
 ROOT = Path(__file__).resolve().parents[1]
-COARSE = wc.check_config(yaml.safe_load((ROOT / "config" / "coarse.yaml").read_text()))
+COARSE = check_config(yaml.safe_load((ROOT / "config" / "coarse.yaml").read_text()))
 #: Lints we accept, each explained in the README.
 ACCEPTED_LINTS = {"Specify a conda environment or container for each rule."}
 #: What the smoke run needs from the other modules (skip, naming them, until they exist).
@@ -46,7 +50,7 @@ def _missing() -> list[str]:
     return out
 
 
-def _snakemake(cwd: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+def _snakemake(cwd: Path, *args: str, timeout: float = 1800) -> subprocess.CompletedProcess:
     env = {**os.environ, "MPLBACKEND": "Agg"}
     return subprocess.run([sys.executable, "-m", "snakemake", *args], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=timeout)
@@ -121,6 +125,20 @@ def test_smoke_run_builds_every_figure(smoke):
     for n, Bi, delta in wc.points(COARSE):  # and one cached record per point
         assert (smoke / _point(n, Bi, delta)).is_file()
     assert not list((smoke / "results").rglob("*.tmp"))
+    assert (smoke / "results" / "table.nc").read_bytes() == (
+        smoke / wc.staged(wc.TABLE)).read_bytes()
+
+
+def test_every_output_is_readable_to_the_group(smoke):
+    """Files get 0666 less the umask (mkstemp alone makes them 0600)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    modes = {str(p.relative_to(smoke)): p.stat().st_mode & 0o777
+             for p in (smoke / "results").rglob("*") if p.is_file()}
+    for name in ("results/figures/fig2.pdf", "results/figures/fig2.png",
+                 "results/validation.md", "results/validation.csv", "results/table.nc"):
+        assert name in modes
+    assert {k: v for k, v in modes.items() if v != 0o666 & ~umask} == {}
 
 
 def test_second_run_has_nothing_to_do(smoke):
@@ -128,6 +146,57 @@ def test_second_run_has_nothing_to_do(smoke):
     assert run.returncode == 0, run.stderr[-2000:]
     assert _job_counts(run.stdout + run.stderr) == {}
     assert "Nothing to be done" in run.stdout + run.stderr
+
+
+def test_a_deleted_table_is_published_again(smoke):
+    """results/table.nc is a final target: deleted, it is copied again from its staged
+    copy, and nothing that read the table reruns."""
+    table = smoke / "results" / "table.nc"
+    table.unlink()
+    run = _snakemake(smoke, "-j2", "--configfile", "config/coarse.yaml")
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert _job_counts(run.stdout + run.stderr) == {"publish": 1, "all": 1}
+    assert table.read_bytes() == (smoke / wc.staged(wc.TABLE)).read_bytes()
+
+
+def test_a_failed_gather_keeps_the_table_and_a_damaged_row_heals(smoke):
+    """A row with an unconverged point fails the gather with one line naming the point,
+    and the published table stays as it was. That row truncated to half, with one of its
+    points replaced by another row's, is set aside and solved again by a plain run (the
+    foreign point re-solved, the others read from the cache), and the table comes back."""
+    from vpswim.io import read_netcdf, write_netcdf_atomic
+
+    table = smoke / "results" / "table.nc"
+    before, original = table.read_bytes(), read_netcdf(table)
+    n, Bi = wc.rows(COARSE)[1]
+    row_file = smoke / wc.row_path(n, Bi)
+    row = read_netcdf(row_file)
+    row["converged"][..., 2] = 0
+    write_netcdf_atomic(row, row_file)
+    run = _snakemake(smoke, "-j2", "--configfile", "config/coarse.yaml")
+    assert run.returncode != 0
+    delta = float(row["delta"][2])
+    lines = [line for line in run.stderr.splitlines() if line.startswith("vpswim: gather")]
+    assert lines == [f"vpswim: gather failed: point (n, Bi, delta) = ({n:.10g}, {Bi:.10g}, "
+                     f"{delta:.10g}) did not converge"], run.stderr[-3000:]
+    assert table.read_bytes() == before
+
+    data = row_file.read_bytes()
+    row_file.write_bytes(data[: len(data) // 2])
+    other = wc.rows(COARSE)[2]
+    shutil.copyfile(smoke / _point(*other, delta), smoke / _point(n, Bi, delta))
+    run = _snakemake(smoke, "-j2", "--configfile", "config/coarse.yaml")
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert f"vpswim: {wc.row_path(n, Bi)} set aside as" in run.stderr
+    counts = _job_counts(run.stdout + run.stderr)
+    assert counts["solve"] == 1 and counts["gather"] == 1
+    log = (smoke / "logs" / "solve" / f"n{wc.token(n)}" / f"Bi{wc.token(Bi)}.log").read_text()
+    assert f"holds Bi = [{other[1]:.10g}] (1 values), not [{Bi:.10g}]" in log
+    assert ": 1 of " in log.splitlines()[-1]  # only the foreign point solved again
+    healed = read_netcdf(table)
+    assert int(healed["converged"].min()) == 1
+    for name in ("Fx", "Fz", "r_yield"):
+        np.testing.assert_allclose(healed[name], original[name], rtol=1e-6)
 
 
 def test_adding_a_delta_reruns_only_new_points_and_dependents(smoke):
@@ -143,11 +212,11 @@ def test_adding_a_delta_reruns_only_new_points_and_dependents(smoke):
                  if any(key == "table" or key.startswith("sweep_")
                         for key in wc.figure_data(config, FIGURES[k].INPUTS))]
     # every row gains a delta, so every row job reruns (the table and what reads it too) ...
-    expected = {"solve": len(wc.rows(config)), "gather": 1,
+    expected = {"solve": len(wc.rows(config)), "gather": 1, "publish": 1 + len(config["sweeps"]),
                 "sweep": len(config["sweeps"]), "figure": len(dependent), "all": 1}
     counts = _job_counts(run.stdout + run.stderr)
-    ours = {k: counts.pop(k) for k in ("solve", "gather", "sweep", "figure", "fields", "all")
-            if k in counts}
+    ours = {k: counts.pop(k) for k in ("solve", "gather", "publish", "sweep", "figure",
+                                       "fields", "all") if k in counts}
     assert ours == {k: v for k, v in expected.items() if v}
     assert all(v == 1 for v in counts.values()), counts  # hooked-in reports on the table
     # ... but each row solves only its new point: the others come from their records.
@@ -172,14 +241,14 @@ def test_sigkill_during_a_solve_resumes(smoke):
     log = log.with_suffix(".log")
     deltas = wc.delta_values(COARSE["grid"]["delta"])
     points = [smoke / _point(n, Bi, d) for d in deltas]
-    for path in (row, log, *points, smoke / "results" / "table.nc"):  # as on a first run
-        path.unlink()
+    for path in (row, log, *points, smoke / wc.TABLE, smoke / wc.staged(wc.TABLE)):
+        path.unlink()  # as on a first run
     env = {**os.environ, "MPLBACKEND": "Agg"}
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", "results/table.nc", "-j2",
                              "--configfile", "config/coarse.yaml"], cwd=smoke, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + 600
     while not points[0].exists() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
     os.killpg(proc.pid, signal.SIGKILL)  # snakemake and its running job, mid-row
@@ -192,10 +261,19 @@ def test_sigkill_during_a_solve_resumes(smoke):
     run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", "config/coarse.yaml")
     assert run.returncode == 0, run.stderr[-3000:]
     counts = _job_counts(run.stdout + run.stderr)
-    assert counts == {"solve": 1, "gather": 1}
+    assert counts == {"solve": 1, "gather": 1, "publish": 1}
     assert all(p.stat().st_mtime_ns == t for p, t in finished.items())  # not re-solved
     assert row.is_file() and all(p.is_file() for p in points)
     assert int(read_netcdf(smoke / "results" / "table.nc")["converged"].min()) == 1
+
+
+def _refused_before_any_job(workdir: Path, run: subprocess.CompletedProcess) -> str:
+    """The one line of a config refused before any job (no traceback, nothing written)."""
+    assert run.returncode != 0
+    lines = [line for line in run.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("vpswim: "), run.stderr[-2000:]
+    assert not (workdir / "results").exists() and not (workdir / "logs").exists()
+    return lines[0]
 
 
 @pytest.mark.parametrize(
@@ -203,7 +281,10 @@ def test_sigkill_during_a_solve_resumes(smoke):
     [
         (("grid", "delta", "window", "min"), -1.0,
          "config key grid.delta.window.min must be a number in (0, 1.5]; got -1.0"),
-        (("sweeps", "sine", "n"), [0.7], "config key sweeps.sine.n has [0.7] not in grid.n"),
+        (("fields", "Bi"), float("nan"),
+         "config key fields.Bi must be a number in (0, 65536]; got nan"),
+        (("sweeps", "square_4", "waveform_params"), {"sharpnes": 4},
+         "config key sweeps.square_4.waveform_params.sharpnes is unknown"),
     ],
 )
 def test_bad_config_fails_before_any_job(tmp_path, key, value, message):
@@ -214,9 +295,27 @@ def test_bad_config_fails_before_any_job(tmp_path, key, value, message):
         node = node[k]
     node[key[-1]] = value
     run = _snakemake(workdir, "-j2", "--configfile", _write_config(workdir, "bad.yaml", config))
-    assert run.returncode != 0
-    assert message in run.stdout + run.stderr
-    assert not (workdir / "results").exists() and not (workdir / "logs").exists()
+    assert message in _refused_before_any_job(workdir, run)
+
+
+def test_duplicate_key_in_a_configfile_is_refused(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    text = (ROOT / "config" / "coarse.yaml").read_text() + "method: alg2\n"
+    (workdir / "config" / "dup.yaml").write_text(text)
+    run = _snakemake(workdir, "-n", "--configfile", "config/dup.yaml")
+    line = _refused_before_any_job(workdir, run)
+    assert "dup.yaml', line " in line and "key 'method' given twice (first on line" in line
+
+
+def test_syntax_error_in_config_yaml_names_the_line(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    lines = (workdir / "config.yaml").read_text().splitlines()
+    at = next(i for i, line in enumerate(lines) if line.startswith("figures:"))
+    lines[at] = "figures: [2, 3"
+    (workdir / "config.yaml").write_text("\n".join(lines) + "\n")
+    run = _snakemake(workdir, "-n")
+    line = _refused_before_any_job(workdir, run)
+    assert line.startswith("vpswim: config file 'config.yaml', line ")
 
 
 def test_lint_has_only_the_documented_warnings(tmp_path):

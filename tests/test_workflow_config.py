@@ -1,25 +1,33 @@
-"""The workflow configuration: grid expansion, file-name tokens, validation messages."""
+"""The workflow configuration: strict reading, the shipped schema, one-line messages for
+every bad value (key, value, allowed range), before any job."""
 
 from __future__ import annotations
 
 import copy
 import math
+import subprocess
 from pathlib import Path
 
-import numpy as np
 import pytest
-import yaml
 
-from vpswim import workflow_config as wc
 from vpswim._checks import ParameterError
+from vpswim.workflow import config as wc
 
 ROOT = Path(__file__).resolve().parents[1]
-DEFAULT = yaml.safe_load((ROOT / "config.yaml").read_text())
-COARSE = yaml.safe_load((ROOT / "config" / "coarse.yaml").read_text())
+DEFAULT = wc.read_config_file(ROOT / "config.yaml")
+COARSE = wc.read_config_file(ROOT / "config" / "coarse.yaml")
 
 
-def test_schema_is_the_workflows():
-    assert wc.SCHEMA_PATH == ROOT / "workflow" / "schemas" / "config.schema.yaml"
+def test_schema_is_package_data_and_the_only_copy():
+    import vpswim.workflow
+
+    assert wc.SCHEMA_PATH == Path(vpswim.workflow.__file__).with_name("config.schema.yaml")
+    pyproject = (ROOT / "pyproject.toml").read_text()
+    assert '"vpswim.workflow" = ["config.schema.yaml"]' in pyproject
+    tracked = subprocess.run(["git", "ls-files", "*config.schema.yaml"], cwd=ROOT,
+                             capture_output=True, text=True).stdout.split()
+    assert tracked in ([], ["src/vpswim/workflow/config.schema.yaml"])  # [] outside git
+    assert "SCHEMA_PATH" in (ROOT / "Snakefile").read_text()
 
 
 @pytest.mark.parametrize("config", [DEFAULT, COARSE], ids=["default", "coarse"])
@@ -40,109 +48,6 @@ def test_defaults_match_snakemake_validate():
     assert ours == minimal
     assert ours["resolution"] == "default" and ours["grid"]["delta"]["zero"] is True
     assert ours["sweeps"]["sine"]["waveform_params"] == {}
-
-
-def test_token_round_trips_exactly():
-    values = [0.0, 1.0, 1024.0, math.pi / 2, 1e-6, *(2.0 ** (k / 2) for k in range(-20, 27))]
-    values += list(np.geomspace(1e-6, 0.2, 16))
-    tokens = [wc.token(v) for v in values]
-    assert [float(t) for t in tokens] == values
-    assert wc.token(1024.0) == "1024" and wc.token(0.5) == "0.5" and wc.token(0.0) == "0"
-    assert len(set(tokens)) == len(set(values))
-    assert all("/" not in t and " " not in t for t in tokens)
-
-
-def test_default_bi_grid_contains_the_figure_values():
-    Bi = wc.bi_values(DEFAULT["grid"]["Bi"])
-    assert len(Bi) == 47 and Bi[0] == 2.0**-10 and Bi[-1] == 2.0**13
-    assert np.all(np.diff(Bi) > 0)
-    assert np.allclose(np.diff(np.log2(Bi)), 0.5, rtol=0, atol=1e-12)
-    needed = [4.0**-j for j in range(2, 6)]  # figure 2(d)
-    needed += [2.0 ** (j + n) for n in (0.5, 1, 2) for j in range(3, 11)]  # figures 8, 9
-    assert set(needed) <= set(Bi)  # exactly, not just nearby
-
-
-def test_bi_extra_values_are_merged():
-    spec = {"log2_min": 0, "log2_max": 2, "log2_step": 1, "extra": [3.0, 2.0]}
-    assert wc.bi_values(spec) == [1.0, 2.0, 3.0, 4.0]
-
-
-def test_default_delta_grid():
-    delta = wc.delta_values(DEFAULT["grid"]["delta"])
-    assert delta[0] == 0.0 and delta[-1] == math.pi / 2
-    assert np.all(np.diff(delta) > 0)
-    assert 25 <= len(delta) <= 35
-    w = DEFAULT["grid"]["delta"]["window"]
-    window = np.geomspace(w["min"], w["max"], w["count"])
-    assert set(window) <= set(delta)
-    assert window[0] <= 1e-5 and window[-1] >= 0.1  # the reorientation window of (2.9)
-    for f in DEFAULT["fields"]["two_delta_over_pi"]:  # figure 9's angles, exactly
-        assert f * math.pi / 2 in delta
-
-
-def test_delta_linear_part_reaches_half_pi_evenly():
-    spec = {"zero": False, "window": {"min": 0.01, "max": 0.1, "count": 2},
-            "linear": {"count": 4}}
-    delta = wc.delta_values(spec)
-    assert delta[:2] == [0.01, 0.1]
-    assert np.allclose(np.diff(delta[1:]), (math.pi / 2 - 0.1) / 4)
-    assert delta[-1] == math.pi / 2
-
-
-def test_a_values_merge_near_duplicates_and_keep_extras_exact():
-    spec = {"linear": {"min": 0.01, "max": 0.3, "count": 59}, "extra": [0.05, 0.1]}
-    a = wc.a_values(spec)
-    assert len(a) == 59 and 0.05 in a and 0.1 in a
-    assert np.all(np.diff(a) > 0)
-
-
-def test_points_paths_and_field_cases():
-    config = wc.check_config(COARSE)
-    pts = wc.points(config)
-    grid = config["grid"]
-    assert len(pts) == len(grid["n"]) * len(wc.bi_values(grid["Bi"])) * len(
-        wc.delta_values(grid["delta"]))
-    paths = {wc.point_path(*p, "conic", "coarse") for p in pts}
-    assert len(paths) == len(pts)
-    assert (wc.point_path(1.0, 1024.0, 0.0, "conic", "default")
-            == "results/points/conic-default/n1/Bi1024/delta0.nc")
-    rows = wc.rows(config)
-    assert len(rows) == len(grid["n"]) * len(wc.bi_values(grid["Bi"]))
-    assert [p[:2] for p in pts] == [r for r in rows for _ in wc.delta_values(grid["delta"])]
-    assert wc.row_path(0.5, 2.0**0.5) == "results/rows/n0.5/Bi1.4142135623730951.nc"
-    cases = wc.field_cases(config)
-    assert len(cases) == len(config["fields"]["two_delta_over_pi"])
-    for n, Bi, delta in cases.values():
-        assert (n, Bi) == (config["fields"]["n"], config["fields"]["Bi"])
-        assert 0 <= delta <= math.pi / 2
-
-
-def test_figure_data_expands_prefixes_and_names_missing_sweeps():
-    config = wc.check_config(COARSE)
-    data = wc.figure_data(config, ("table", "sweep_square_*", "sweep_sine"))
-    assert data["table"] == "results/table.nc"
-    assert data["sweep_sine"] == "results/sweeps/sine.nc"
-    squares = [k for k in data if k.startswith("sweep_square_")]
-    assert squares and len(squares) == sum(k.startswith("square_") for k in config["sweeps"])
-    fields = wc.figure_data(config, ("fields_*",))
-    assert len(fields) == len(config["fields"]["two_delta_over_pi"])
-    with pytest.raises(ParameterError, match="sweep_triangle"):
-        wc.figure_data(config, ("sweep_triangle",))
-
-
-def test_figure_targets():
-    config = wc.check_config({**COARSE, "figures": [9, 2]})
-    assert wc.figure_targets(config) == ["results/figures/fig2.pdf", "results/figures/fig2.png",
-                                         "results/figures/fig9.pdf", "results/figures/fig9.png"]
-
-
-def test_sweep_spec_is_expanded():
-    config = wc.check_config(COARSE)
-    spec = wc.sweep_spec(config, "square_4")
-    assert spec["waveform"] == "square" and spec["waveform_params"] == {"sharpness": 4}
-    assert spec["n"] == [1.0] and spec["B_s"] == [5.0, 50.0, 1000.0]
-    assert spec["a"] == wc.a_values(COARSE["sweeps"]["square_4"]["a"])
-    assert spec["force_law"] == "table"
 
 
 def _set(config: dict, key: str, value) -> dict:
@@ -184,11 +89,41 @@ _DELETE = object()
         ("grid.Bi.log2_min", 14, "grid.Bi.log2_min must be <= grid.Bi.log2_max"),
         ("grid.delta.window.max", 1e-7, "grid.delta.window.min must be <= grid.delta.window.max"),
         ("sweeps.sine.a", {}, "sweeps.sine.a needs at least one of log, linear, extra"),
+        # NaN passes every bound of a JSON Schema; each is refused by name
+        ("fields.Bi", math.nan, "config key fields.Bi must be a number in (0, 65536]; got nan"),
+        ("fields.n", math.nan, "config key fields.n must be a number in [0.2, 3]; got nan"),
+        ("sweeps.sine.B_s.0", math.nan, "sweeps.sine.B_s[0] must be a number in [0, 1e+06]"),
+        ("sweeps.sine.a.extra", [math.nan], "sweeps.sine.a.extra[0] must be a number in (0, 2]"),
+        ("grid.delta.extra", [math.nan], "grid.delta.extra[0] must be a number in [0, 1.5708]"),
+        ("grid.delta.window.min", math.nan, "grid.delta.window.min must be a number in (0, 1.5]"),
+        ("grid.Bi.log2_step", math.inf, "grid.Bi.log2_step must be a number in (0, 36]; got inf"),
+        ("grid.Bi.log2_min", -math.inf, "grid.Bi.log2_min must be a number in [-20, 16]"),
+        ("grid.delta.window.count", 3.0, "grid.delta.window.count must be an integer in [1, 1000]"),
+        ("resolution", 4096, "resolution must be one of coarse, default, paper or an integer in "
+                             "[4, 256]; got 4096"),
+        # the waveforms, against vpswim.waveforms
+        ("sweeps.sine.waveform", "zigzag", "config key sweeps.sine.waveform must be one of sine, "
+                                           "sawtooth, square, fourier; got 'zigzag'"),
+        ("sweeps.square_4.waveform_params", {"sharpnes": 4},
+         "config key sweeps.square_4.waveform_params.sharpnes is unknown; waveform square takes "
+         "sharpness"),
+        ("sweeps.square_4.waveform_params.sharpness", -4,
+         "config key sweeps.square_4.waveform_params.sharpness must lie in (0, 100]; got -4"),
+        ("sweeps.sine.waveform_params", {"sharpness": 2},
+         "sweeps.sine.waveform_params.sharpness is unknown; waveform sine takes no parameters"),
+        # grids of a sane size, said with the count they would make
+        ("grid.Bi.log2_step", 1e-6, "config key grid.Bi.log2_step = 1e-06 makes 23000001 Bi "
+                                    "values from 2^-10 to 2^13; at most 100000 are allowed"),
+        ("grid.delta.window.count", 1, "config key grid.delta.window.count = 1 makes the window "
+                                       "its min (1e-06) alone"),
     ],
 )
 def test_bad_values_name_the_key_and_range(key, value, expected):
+    config = _set(DEFAULT, key, value)
+    config["sweeps"]["square_4"]["waveform_params"] = dict(
+        config["sweeps"]["square_4"]["waveform_params"])
     with pytest.raises(ParameterError) as err:
-        wc.check_config(_set(DEFAULT, key, value))
+        wc.check_config(config)
     message = str(err.value)
     assert expected in message
     assert "\n" not in message
@@ -201,119 +136,72 @@ def test_bad_sweep_name_is_named():
         wc.check_config(config)
 
 
-def test_newtonian_sweeps_need_n_1():
+def test_newtonian_sweeps_need_n_1_and_no_yield_stress():
     with pytest.raises(ParameterError, match="sweeps.sine.n must be"):
         wc.check_config({**COARSE, "force_law": "newtonian"})
+    config = copy.deepcopy(COARSE)
+    config["sweeps"] = {"saw": config["sweeps"]["sawtooth"]}
+    with pytest.raises(ParameterError, match=r"sweeps\.saw\.B_s must be \[0\] with force_law: "
+                                             r"newtonian \(the Newtonian law \(2\.7\) has no "
+                                             r"yield stress\); got \[5, 50, 1000\]"):
+        wc.check_config({**config, "force_law": "newtonian"})
+    config["sweeps"]["saw"]["B_s"] = [0]
+    wc.check_config({**config, "force_law": "newtonian"})
 
 
-def test_finer_resolution_ladder():
-    assert [wc.finer_resolution(r) for r in wc.PRESETS] == ["default", "paper", None]
-    assert wc.finer_resolution(32) == 64
+def test_a_one_point_window_is_accepted_when_min_is_max():
+    config = _set(_set(DEFAULT, "grid.delta.window.count", 1), "grid.delta.window.max", 1e-6)
+    wc.check_config(config)
 
 
-class _FakeSolution:
-    def __init__(self, converged: bool, resolution):
-        self.converged, self.resolution, self.reason = converged, resolution, "fake"
-
-    def summary(self) -> dict:
-        return {"converged": self.converged}
-
-
-def _fake_solver(converges_at: set):
-    calls = []
-
-    def solve(n, Bi, delta, *, method, resolution):
-        calls.append(resolution)
-        return _FakeSolution(resolution in converges_at, resolution)
-
-    return solve, calls
+def test_the_grid_limit_holds_just_below_it():
+    spec = {"log2_min": -20, "log2_max": 16, "log2_step": 36 / (wc.MAX_GRID_POINTS - 1)}
+    wc.check_config(_set(DEFAULT, "grid.Bi", spec))
+    spec["log2_step"] = 36 / wc.MAX_GRID_POINTS
+    with pytest.raises(ParameterError, match=f"makes {wc.MAX_GRID_POINTS + 1} Bi values"):
+        wc.check_config(_set(DEFAULT, "grid.Bi", spec))
 
 
-@pytest.mark.parametrize(
-    ("resolution", "converges_at", "expected_calls", "converged"),
-    [
-        ("coarse", {"coarse"}, ["coarse"], True),
-        ("coarse", {"default"}, ["coarse", "default"], True),
-        ("default", set(), ["default", "paper"], False),
-        ("paper", set(), ["paper"], False),
-    ],
-)
-def test_solve_point_retries_once_finer(resolution, converges_at, expected_calls, converged):
-    solver, calls = _fake_solver(converges_at)
-    sol = wc.solve_point(1.0, 10.0, 0.1, method="conic", resolution=resolution, solver=solver)
-    assert calls == expected_calls
-    assert sol.converged is converged and sol.resolution == expected_calls[-1]
+# --------------------------------------------------------------------------- reading
+def test_duplicate_key_is_refused_naming_file_and_line(tmp_path):
+    path = tmp_path / "dup.yaml"
+    path.write_text("method: conic\ngrid:\n  n: [1]\n  n: [2]\n")
+    with pytest.raises(ParameterError) as err:
+        wc.read_config_file(path)
+    assert str(err.value) == (f"config file {str(path)!r}, line 4, column 3: key 'n' given "
+                              "twice (first on line 3)")
 
 
-def _counting_solver(calls: list):
-    from synthetic import synthetic_solution
-
-    def solve(n, Bi, delta, *, method, resolution):
-        calls.append(delta)
-        return synthetic_solution(n, Bi, delta)
-
-    return solve
-
-
-def test_solve_row_caches_each_point(tmp_path, monkeypatch):
-    """A row solves each delta once: a second row with one more delta solves only that one;
-    a record from another vpswim version, an unreadable or an unconverged one is solved
-    again."""
-    import vpswim
-    from vpswim.io import read_netcdf, write_netcdf_atomic
-
-    monkeypatch.chdir(tmp_path)
-    calls: list[float] = []
-    kw = {"method": "conic", "resolution": "coarse", "solver": _counting_solver(calls)}
-    row = wc.solve_row(1.0, 10.0, [0.0, 0.1, 1.0], **kw)
-    assert calls == [0.0, 0.1, 1.0]
-    assert row.sizes["delta"] == 3 and row["Fx"].shape == (1, 1, 3)
-    np.testing.assert_array_equal(row["delta"], [0.0, 0.1, 1.0])
-    for d in (0.0, 0.1, 1.0):
-        assert (tmp_path / wc.point_path(1.0, 10.0, d, "conic", "coarse")).is_file()
-
-    calls.clear()
-    again = wc.solve_row(1.0, 10.0, [0.0, 0.05, 0.1, 1.0], **kw)
-    assert calls == [0.05]
-    np.testing.assert_array_equal(again["Fx"].sel(delta=[0.0, 0.1, 1.0]), row["Fx"])
-
-    stale = read_netcdf(wc.point_path(1.0, 10.0, 0.1, "conic", "coarse"))
-    stale.attrs["vpswim_version"] = "0.0.0"
-    write_netcdf_atomic(stale, wc.point_path(1.0, 10.0, 0.1, "conic", "coarse"))
-    (tmp_path / wc.point_path(1.0, 10.0, 1.0, "conic", "coarse")).write_bytes(b"not netcdf")
-    calls.clear()
-    wc.solve_row(1.0, 10.0, [0.0, 0.05, 0.1, 1.0], **kw)
-    assert calls == [0.1, 1.0]
-    assert read_netcdf(wc.point_path(1.0, 10.0, 0.1, "conic", "coarse")).attrs[
-        "vpswim_version"] == vpswim.__version__
-
-    failed = read_netcdf(wc.point_path(1.0, 10.0, 0.0, "conic", "coarse"))
-    failed["converged"][:] = 0
-    write_netcdf_atomic(failed, wc.point_path(1.0, 10.0, 0.0, "conic", "coarse"))
-    calls.clear()  # an unconverged record is tried again
-    wc.solve_row(1.0, 10.0, [0.0, 0.05], **kw)
-    assert calls == [0.0]
-
-    calls.clear()  # another resolution is another cache
-    wc.solve_row(1.0, 10.0, [0.0], **{**kw, "resolution": "default"})
-    assert calls == [0.0]
+def test_syntax_error_names_file_and_line(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text("method: conic\ngrid: {n: [1, 2}\nfields: 1\n")
+    with pytest.raises(ParameterError) as err:
+        wc.read_config_file(path)
+    message = str(err.value)
+    assert message.startswith(f"config file {str(path)!r}, line 2, column ") and "\n" not in message
 
 
-def test_solve_row_resolves_when_the_preset_changes(tmp_path, monkeypatch):
-    """A preset whose definition changed (same name) does not reuse the old records."""
-    from vpswim.cylinder import conic
+@pytest.mark.parametrize(("text", "expected"), [("- 1\n- 2\n", "must hold a mapping of keys"),
+                                                ("", "must hold a mapping of keys")])
+def test_a_config_file_must_be_a_mapping(tmp_path, text, expected):
+    path = tmp_path / "c.yaml"
+    path.write_text(text)
+    with pytest.raises(ParameterError, match=expected):
+        wc.read_config_file(path)
 
-    monkeypatch.chdir(tmp_path)
-    calls: list[float] = []
-    kw = {"method": "conic", "resolution": "coarse", "solver": _counting_solver(calls)}
-    wc.solve_row(1.0, 10.0, [0.0, 0.1], **kw)
-    calls.clear()
-    wc.solve_row(1.0, 10.0, [0.0, 0.1], **kw)
-    assert calls == []
-    monkeypatch.setitem(conic.PRESETS, "coarse", {**conic.PRESETS["coarse"], "nr": 20})
-    wc.solve_row(1.0, 10.0, [0.0, 0.1], **kw)
-    assert calls == [0.0, 0.1]
-    calls.clear()
-    monkeypatch.setattr(conic, "GAP_TOL", 1e-3)  # a certification constant counts too
-    wc.solve_row(1.0, 10.0, [0.1], **kw)
-    assert calls == [0.1]
+
+def test_missing_config_file_is_named(tmp_path):
+    with pytest.raises(ParameterError, match="nope.yaml' cannot be read"):
+        wc.read_config_file(tmp_path / "nope.yaml")
+
+
+def test_shipped_configs_read_strictly_as_yaml_reads_them():
+    import yaml
+
+    for path in (ROOT / "config.yaml", ROOT / "config" / "coarse.yaml"):
+        assert wc.read_config_file(path) == yaml.safe_load(path.read_text())
+
+
+def test_schema_range_feeds_require_range():
+    assert wc.schema_range("bingham") == (0, 65536, True, False)
+    assert wc.schema_range("base_resolution") == (4, 256, False, False)

@@ -39,7 +39,7 @@ def require_range(
     try:
         x = float(value)
     except (TypeError, ValueError):
-        raise ParameterError(f"{name} must be a number in {_interval(lo, hi, lo_open, hi_open)}; "
+        raise ParameterError(f"{name} must be a number in {interval(lo, hi, lo_open, hi_open)}; "
                              f"got {value!r}") from None
     bad = math.isnan(x)
     if lo is not None:
@@ -48,7 +48,7 @@ def require_range(
         bad |= x >= hi if hi_open else x > hi
     if bad:
         raise ParameterError(
-            f"{name} must lie in {_interval(lo, hi, lo_open, hi_open)}; got {value!r}"
+            f"{name} must lie in {interval(lo, hi, lo_open, hi_open)}; got {value!r}"
         )
     return x
 
@@ -60,7 +60,9 @@ def require_choice(name: str, value: str, choices: tuple[str, ...] | list[str]) 
     return value
 
 
-def _interval(lo: float | None, hi: float | None, lo_open: bool, hi_open: bool) -> str:
+def interval(lo: float | None, hi: float | None, lo_open: bool = False,
+             hi_open: bool = False) -> str:
+    """``[lo, hi)``-style text of a range (``None``: unbounded), as the messages write it."""
     left = "(" if (lo is None or lo_open) else "["
     right = ")" if (hi is None or hi_open) else "]"
     low = "-inf" if lo is None else f"{lo:g}"

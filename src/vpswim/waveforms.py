@@ -149,6 +149,12 @@ def waveform_params(waveform: Waveform) -> dict[str, Any]:
     return {k: list(v) if isinstance(v, tuple) else v for k, v in params.items()}
 
 
+def parameter_names(name: str) -> tuple[str, ...]:
+    """The keyword parameters that waveform ``name`` takes besides its amplitude."""
+    require_choice("waveform", name, tuple(WAVEFORMS))
+    return tuple(f.name for f in dataclasses.fields(WAVEFORMS[name]) if f.name != "amplitude")
+
+
 def make_waveform(name: str, a: float, **params: Any) -> Waveform:
     """Build a waveform by name ("sine", "sawtooth", "square", "fourier").
 
@@ -167,10 +173,9 @@ def make_waveform(name: str, a: float, **params: Any) -> Waveform:
     ParameterError
         For an unknown name or parameter, or a value out of range.
     """
-    require_choice("waveform", name, tuple(WAVEFORMS))
+    allowed = parameter_names(name)
     a = require_range("a", a, 0.0, lo_open=True)
-    allowed = {f.name for f in dataclasses.fields(WAVEFORMS[name])} - {"amplitude"}
-    unknown = set(params) - allowed
+    unknown = set(params) - set(allowed)
     if unknown:
         raise ParameterError(
             f"waveform {name!r} takes parameters {sorted(allowed) or 'none'}; got {sorted(unknown)}"
@@ -208,6 +213,7 @@ __all__ = [
     "SmoothedSquare",
     "WAVEFORMS",
     "make_waveform",
+    "parameter_names",
     "shape",
     "with_amplitude",
     "waveform_params",

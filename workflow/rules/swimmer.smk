@@ -3,13 +3,14 @@
 
 rule sweep:
     input:
-        [] if config["force_law"] == "newtonian" else ["results/table.nc"],
+        [] if config["force_law"] == "newtonian" else [grids.staged(grids.TABLE)],
     output:
-        "results/sweeps/{name}.nc",
+        grids.staged("results/sweeps/{name}.nc"),
     log:
         "logs/sweeps/{name}.log",
     params:
-        sweep=lambda w: wc.sweep_spec(config, w.name),
+        sweep=lambda w: grids.sweep_spec(config, w.name),
+        table_name=grids.TABLE,
     threads: 1
     wildcard_constraints:
         name="|".join(map(re.escape, config["sweeps"])) or "$^",

@@ -1,11 +1,10 @@
 # The force table (§2.1): one solve job per (n, Bi) row of the table, every delta of the
-# grid; each point's record is also cached on its own (workflow_config.solve_row), so a
+# grid; each point's record is also cached on its own (vpswim.workflow.solve.solve_row), so a
 # row that gains a delta solves only that point and a killed job keeps its finished
 # points. Rows, not points, are the jobs: Snakemake's own cost per job (~1 s here, plus
 # the scheduler's) would otherwise be a third of the default table's run time.
-# Then the gather into results/table.nc, and the full-field solves of figure 9.
-
-DELTAS = wc.delta_values(config["grid"]["delta"])
+# Then the gather into results/staged/table.nc (published as results/table.nc), and the
+# full-field solves of figure 9.
 
 
 rule solve:
@@ -19,6 +18,9 @@ rule solve:
         deltas=DELTAS,
         method=config["method"],
         resolution=config["resolution"],
+        # the cache key, solver source revision included: a row solved by other code or
+        # settings is solved again (its points too, as they carry the same key)
+        settings=SETTINGS,
     threads: 1
     script:
         "../scripts/solve.py"
@@ -26,13 +28,15 @@ rule solve:
 
 rule gather:
     input:
-        [wc.row_path(*row) for row in ROWS],
+        [grids.row_path(*row) for row in ROWS],
     output:
-        "results/table.nc",
+        grids.staged(grids.TABLE),
     log:
         "logs/gather.log",
     params:
-        table_config=wc.table_config(config),
+        rows=ROWS,
+        deltas=DELTAS,
+        table_config=grids.table_config(config),
     threads: 1
     script:
         "../scripts/gather.py"

@@ -1,11 +1,11 @@
-# The paper's quantitative claims checked against the force table and the swimmer sweeps
-# (issue 6): vpswim.validation renders results/validation.md and results/validation.csv.
+# The paper's quantitative claims checked against the force table and the swimmer sweeps:
+# vpswim.validation renders results/validation.md and results/validation.csv.
 
 
 rule validation:
     input:
-        table="results/table.nc",
-        sweeps=expand("results/sweeps/{name}.nc", name=list(config["sweeps"])),
+        table=grids.staged(grids.TABLE),
+        sweeps=[grids.staged(f"results/sweeps/{name}.nc") for name in config["sweeps"]],
     output:
         md="results/validation.md",
         csv="results/validation.csv",

@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING
 
 from vpswim.io import write_netcdf_atomic
 from vpswim.table import fields_record
-from vpswim.workflow_config import solve_point
+from vpswim.workflow.solve import solve_point
 
 if TYPE_CHECKING:
     from snakemake.iocontainers import snakemake

@@ -4,7 +4,7 @@ import logging
 from typing import TYPE_CHECKING
 
 from vpswim.io import write_netcdf_atomic
-from vpswim.workflow_config import solve_row
+from vpswim.workflow.solve import solve_row
 
 if TYPE_CHECKING:
     from snakemake.iocontainers import snakemake

@@ -3,8 +3,8 @@
 import logging
 from typing import TYPE_CHECKING
 
-from vpswim.io import read_netcdf
-from vpswim.validation import render_csv, render_markdown, run_checks, summary, write_text_atomic
+from vpswim.io import read_netcdf, write_text_atomic
+from vpswim.validation import render_csv, render_markdown, run_checks, summary
 
 if TYPE_CHECKING:
     from snakemake.iocontainers import snakemake
@@ -16,7 +16,7 @@ sweeps = {name: read_netcdf(path)
           for name, path in zip(snakemake.params.sweep_names, snakemake.input.sweeps, strict=True)}
 checks = run_checks(table, sweeps)
 logging.info("validation: %s", summary(checks))
-provenance = {"table": str(snakemake.input.table),
+provenance = {"table": "results/table.nc",
               **{f"table {k}": str(table.attrs[k]) for k in
                  ("git_hash", "method", "resolution", "created") if table.attrs.get(k)},
               "sweeps": ", ".join(sweeps) or "none"}

@@ -2,13 +2,37 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: vpswim workflow configuration
 description: >
   Grids of the cylinder force table (n, Bi, delta), the fields of figure 9, the swimmer
-  sweeps and the figures to draw. Validated by vpswim.workflow_config.check_config (one-line
-  messages naming the key and its range) and by snakemake.utils.validate in the Snakefile.
+  sweeps and the figures to draw. Validated by vpswim.workflow.config.check_config (one-line
+  messages naming the key, its value and its range; NaN and infinities refused wherever a
+  number is expected) and by snakemake.utils.validate in the Snakefile.
 type: object
 additionalProperties: false
 required: [grid, fields, sweeps]
 
 $defs:
+  power_index:
+    description: Power-law index n (A4); solve_cylinder accepts 0.2 <= n <= 3.
+    type: number
+    minimum: 0.2
+    maximum: 3
+  bingham:
+    description: Cylinder Bingham number Bi (2.6).
+    type: number
+    exclusiveMinimum: 0
+    maximum: 65536
+  swimmer_bingham:
+    description: Swimmer Bingham number B_s (2.11).
+    type: number
+    minimum: 0
+    maximum: 1.0e+6
+  base_resolution:
+    description: >
+      An integer base resolution (k x k cells for conic, k radial cells for alg2); the
+      upper bound keeps one solve within about 1.5 GB of memory (conic, n = 1, at 64: 0.16 GB,
+      128: 0.39 GB, 256: 1.4 GB peak resident; 4096 ran out of memory).
+    type: integer
+    minimum: 4
+    maximum: 256
   amplitude:
     description: A positive amplitude or value of a log/linear range.
     type: number
@@ -33,11 +57,11 @@ $defs:
       max: {$ref: "#/$defs/amplitude"}
       count: {type: integer, minimum: 1, maximum: 2000}
   n_list:
-    description: Power-law indices n (solve_cylinder accepts 0.2 <= n <= 3).
+    description: Power-law indices n.
     type: array
     minItems: 1
     uniqueItems: true
-    items: {type: number, minimum: 0.2, maximum: 3}
+    items: {$ref: "#/$defs/power_index"}
   sweep:
     description: One swimmer sweep; its name is the figure data key sweep_<name>.
     type: object
@@ -58,7 +82,7 @@ $defs:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {type: number, minimum: 0, maximum: 1.0e+6}
+        items: {$ref: "#/$defs/swimmer_bingham"}
       a:
         description: Amplitudes a, the union of a log range, a linear range and extra values.
         type: object
@@ -82,7 +106,7 @@ properties:
       that does not converge is re-solved once at the next finer preset.
     anyOf:
       - enum: [coarse, default, paper]
-      - {type: integer, minimum: 4, maximum: 4096}
+      - {$ref: "#/$defs/base_resolution"}
     default: default
   force_law:
     description: Force law of the sweeps, the gathered table or Newtonian (2.7).
@@ -119,7 +143,7 @@ properties:
           log2_step: {type: number, exclusiveMinimum: 0, maximum: 36}
           extra:
             type: array
-            items: {type: number, exclusiveMinimum: 0, maximum: 65536}
+            items: {$ref: "#/$defs/bingham"}
             default: []
       delta:
         description: >
@@ -162,8 +186,8 @@ properties:
     additionalProperties: false
     required: [n, Bi, two_delta_over_pi]
     properties:
-      n: {type: number, minimum: 0.2, maximum: 3}
-      Bi: {type: number, exclusiveMinimum: 0, maximum: 65536}
+      n: {$ref: "#/$defs/power_index"}
+      Bi: {$ref: "#/$defs/bingham"}
       two_delta_over_pi:
         type: array
         uniqueItems: true
