@@ -26,11 +26,6 @@ from vpswim.workflow.solve import settings_key
 min_version("8.0")
 
 
-def refuse(exc):
-    """Stop before any job with the one-line message of a bad config value."""
-    sys.exit(f"vpswim: {exc}")
-
-
 # Each config file read strictly first: a syntax error or a key given twice names the
 # file and line. (Snakemake reads a --configfile itself before this file runs, and reports
 # a syntax error in it without a line; `vpswim check-config FILE` names it.)
@@ -38,7 +33,7 @@ try:
     for path in [str(p) for p in workflow.overwrite_configfiles] or ["config.yaml"]:
         read_config_file(path)
 except ParameterError as exc:
-    refuse(exc)
+    sys.exit(f"vpswim: {exc}")  # one line, before any job
 
 if not workflow.overwrite_configfiles:
 
@@ -56,7 +51,7 @@ try:
     FIELDS = grids.field_cases(config)
     FIGURE_DATA = {k: grids.figure_data(config, FIGURES[k].INPUTS) for k in config["figures"]}
 except ParameterError as exc:
-    refuse(exc)
+    sys.exit(f"vpswim: {exc}")  # one line, before any job
 
 # The final targets: every data file and the figures; a rule file included below may
 # append its own before `rule all`.
@@ -103,6 +98,8 @@ rule publish:
         "results/staged/{product}",
     output:
         "results/{product}",
+    log:
+        "logs/publish/{product}.log",  # (nothing to log: Snakemake's own log names the copy)
     wildcard_constraints:
         product=r"table\.nc|sweeps/[^/]+\.nc",
     run:

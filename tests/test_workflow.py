@@ -270,7 +270,9 @@ def test_sigkill_during_a_solve_resumes(smoke):
 def _refused_before_any_job(workdir: Path, run: subprocess.CompletedProcess) -> str:
     """The one line of a config refused before any job (no traceback, nothing written)."""
     assert run.returncode != 0
-    lines = [line for line in run.stderr.splitlines() if line.strip()]
+    assert "Traceback" not in run.stderr and 'File "' not in run.stderr, run.stderr[-2000:]
+    lines = [line for line in run.stderr.splitlines()
+             if line.strip() and not line.startswith("Using workflow specific profile")]
     assert len(lines) == 1 and lines[0].startswith("vpswim: "), run.stderr[-2000:]
     assert not (workdir / "results").exists() and not (workdir / "logs").exists()
     return lines[0]
