@@ -47,7 +47,7 @@ def test_cylinder_json_keys(capsys):
         (["swim", "--a", "0.1", "--Bs", "-1"], "--Bs"),
         (["swim", "--a", "0.1", "--waveform", "zigzag"], "--waveform"),
         (["swim", "--a", "0.1", "--n", "0.5", "--forces", "missing.nc"], "--forces"),
-        (["swim", "--a", "0.1", "--n", "0.5"], "--n"),
+        (["swim", "--a", "0.1", "--n", "0.5", "--forces", "newtonian"], "--n"),
         (["swim", "--a", "0.1", "--waveform", "square", "--sharpness", "-2"], "--sharpness"),
         (["cylinder", "--n", "9", "--Bi", "1", "--delta", "0.1"], "--n"),
         (["cylinder", "--n", "1", "--Bi", "0", "--delta", "0.1"], "--Bi"),
@@ -108,7 +108,8 @@ def test_python_m_vpswim_no_traceback():
         (["swim", "--a", "0.1", "--Bs", "inf"], "--Bs must lie in [0, 1e+06]; got inf"),
         (["swim", "--a", "0.1", "--Bs", "1e300"], "--Bs must lie in [0, 1e+06]; got 1e+300"),
         (["swim", "--a", "0.1", "--n", "inf"], "--n must lie in [0.2, 3]; got inf"),
-        (["swim", "--waveform", "sine", "--a", "0.12", "--n", "1", "--Bs", "1000"],
+        (["swim", "--waveform", "sine", "--a", "0.12", "--n", "1", "--Bs", "1000", "--forces",
+          "newtonian"],
          "--Bs must be 0 with --forces newtonian (the Newtonian law (2.7) has no yield stress); "
          "got 1000"),
         (["swim", "--a", "0.1", "--sharpness", "2"],
@@ -138,7 +139,7 @@ def test_every_waveform_of_vpswim_waveforms_is_offered(capsys):
     from vpswim.waveforms import WAVEFORMS
 
     res = _run_json(capsys, ["swim", "--a", "0.1", "--waveform", "fourier", "--coefficients",
-                             "1", "--json"])
+                             "1", "--forces", "newtonian", "--json"])
     assert res["W_s"] == pytest.approx(hancock_speed(0.1), rel=1e-8)  # b = (1,): the sinusoid
     with pytest.raises(SystemExit):
         main(["swim", "--help"])

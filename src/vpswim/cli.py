@@ -1,4 +1,4 @@
-"""The ``vpswim`` command: ``vpswim swim``, ``vpswim cylinder`` and ``vpswim check-config``.
+"""The ``vpswim`` command: ``swim``, ``cylinder``, ``optimise``, ``table ship``, ``check-config``.
 
 Every argument is checked before any work: a number must be finite and in the range its
 help states (the ranges of the workflow's config schema), a path must be usable. Bad
@@ -63,8 +63,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--n", type=float, default=1.0, help=f"power-law index, in {n}")
     s.add_argument("--Bs", type=float, default=0.0,
                    help=f"swimmer Bingham number (2.11), in {B_s}; 0 with --forces newtonian")
-    s.add_argument("--forces", default="newtonian",
-                   help="newtonian (2.7) | PATH.nc, a force table (results/table.nc)")
+    s.add_argument("--forces", default="default",
+                   help="default (the shipped table) | newtonian (2.7) | PATH.nc, a force table")
     s.add_argument("--json", action="store_true", help="one JSON object on one line")
 
     c = sub.add_parser("cylinder", help="drag on a cylinder moving at angle delta to its axis")
@@ -83,13 +83,45 @@ def _parser() -> argparse.ArgumentParser:
     k = sub.add_parser("check-config", help="check a workflow config file, naming any bad key")
     k.add_argument("file", help="a config file (config.yaml, config/coarse.yaml, ...)")
     k.add_argument("--json", action="store_true", help="one JSON object on one line")
+
+    t = sub.add_parser("table", help="the force table shipped with vpswim")
+    ship = t.add_subparsers(dest="action", required=True, parser_class=_Parser).add_parser(
+        "ship", help="ship a finished run's force table (every point certified) with vpswim")
+    ship.add_argument("table", help="the table to ship, e.g. results/table.nc")
+    ship.add_argument("--to", default=None, help="destination (default: the package's data)")
+    ship.add_argument("--verify", type=int, default=3,
+                      help="cheap points re-solved first, which must agree (0: none)")
+    ship.add_argument("--json", action="store_true", help="one JSON object on one line")
+    _add_optimise(sub)
     return p
 
 
+def _add_optimise(sub) -> None:
+    o = sub.add_parser("optimise", help="the most efficient symmetric gait at (n, B_s)")
+    o.add_argument("--n", type=float, required=True, help="power-law index, > 0")
+    o.add_argument("--Bs", type=float, required=True, help="swimmer Bingham number (2.11), >= 0")
+    o.add_argument("--modes", type=int, default=8, help="odd harmonics M, 1..32")
+    o.add_argument("--min-curvature-radius", type=float, default=2.0,
+                   help="smallest radius of curvature / filament radius, >= 0 (0: none)")
+    o.add_argument("--wavelength-over-radius", type=float, default=40.0,
+                   help="lambda / R, the scale of the curvature bound (figure 6: 40)")
+    o.add_argument("--forces", default="default",
+                   help="default (the shipped table) | PATH.nc | newtonian")
+    o.add_argument("--json", action="store_true", help="one JSON object on one line")
+
+
 def _force_law(spec: str, n: float, B_s: float):
-    """The force law named on the command line: ``newtonian`` or a full force table."""
+    """The force law named on the command line: ``default`` (the shipped table),
+    ``newtonian`` or a full force table."""
     from vpswim.forcelaw import NewtonianLaw
 
+    if spec == "default":
+        from vpswim.shipped import default_table
+
+        try:
+            return default_table()
+        except ParameterError as exc:
+            raise ParameterError(f"--forces default: {exc} (or pass --forces PATH.nc)") from None
     if spec == "newtonian":
         if n != 1.0:
             raise ParameterError(f"--n must be 1 with --forces newtonian (2.7); got {n:g}")
@@ -102,7 +134,8 @@ def _force_law(spec: str, n: float, B_s: float):
     from vpswim.table import ForceTable, validate_table
 
     if not Path(spec).is_file():
-        raise ParameterError(f"--forces must be 'newtonian' or a force-table file; got {spec!r}")
+        raise ParameterError(
+            f"--forces must be 'default', 'newtonian' or a force-table file; got {spec!r}")
     try:
         ds = read_netcdf(spec)
         validate_table(ds)
@@ -217,6 +250,38 @@ def _cylinder(args: argparse.Namespace) -> dict:
     return sol.summary()
 
 
+def _optimise(args: argparse.Namespace) -> dict:
+    from vpswim.optimise import optimise
+
+    n = _checked("--n", args.n, "power_index")
+    B_s = _checked("--Bs", args.Bs, "swimmer_bingham")
+    modes = require_range("--modes", args.modes, 1.0, 32.0)
+    rho = require_range("--min-curvature-radius", args.min_curvature_radius, 0.0, 1e3)
+    lam = require_range("--wavelength-over-radius", args.wavelength_over_radius, 1.0, 1e6,
+                        lo_open=True)
+    law = _force_law(args.forces, n, B_s)
+    opt = optimise(n, B_s, law, modes=int(modes), rho=rho, wavelength_over_radius=lam,
+                   progress=lambda line: print(line, file=sys.stderr, flush=True))
+    out = {"eta": opt.eta, "a": opt.a, "W_s": opt.W_s, "P": opt.P, "Q": opt.Q,
+           "coefficients": [float(b) for b in opt.coefficients],
+           "min_curvature_radius": opt.min_radius, "converged": opt.converged,
+           "solves": opt.solves, "spread": opt.spread, "roots": opt.roots,
+           "seconds": opt.seconds}
+    for name, (a, eta, _) in opt.paper.items():
+        out[f"{name}_a"], out[f"{name}_eta"] = a, eta
+    out["margin"] = opt.margin
+    out["margin_feasible"] = opt.margin_feasible
+    return out
+
+
+def _table_ship(args: argparse.Namespace) -> dict:
+    from vpswim.shipped import provenance_summary, ship, shipped_path
+
+    dest = Path(args.to) if args.to else shipped_path()
+    ds = ship(args.table, dest, verify=int(require_range("--verify", args.verify, 0, 1000)))
+    return {"path": str(dest), "bytes": dest.stat().st_size, **provenance_summary(ds)}
+
+
 def _check_config(args: argparse.Namespace) -> dict:
     from vpswim.workflow import grids
     from vpswim.workflow.config import check_config, read_config_file
@@ -233,6 +298,8 @@ COMMANDS: dict[str, Callable[[argparse.Namespace], dict]] = {
     "swim": _swim,
     "cylinder": _cylinder,
     "check-config": _check_config,
+    "optimise": _optimise,
+    "table": _table_ship,
 }
 
 

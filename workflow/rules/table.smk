@@ -4,7 +4,10 @@
 # points. Rows, not points, are the jobs: Snakemake's own cost per job (~1 s here, plus
 # the scheduler's) would otherwise be a third of the default table's run time.
 # Then the gather into results/staged/table.nc (published as results/table.nc), and the
-# full-field solves of figure 9.
+# full-field solves of figure 9. With `table: shipped` the staged table is the table
+# shipped with vpswim instead: no solves.
+
+from vpswim import shipped
 
 
 rule solve:
@@ -26,20 +29,35 @@ rule solve:
         "../scripts/solve.py"
 
 
-rule gather:
-    input:
-        [grids.row_path(*row) for row in ROWS],
-    output:
-        grids.staged(grids.TABLE),
-    log:
-        "logs/gather.log",
-    params:
-        rows=ROWS,
-        deltas=DELTAS,
-        table_config=grids.table_config(config),
-    threads: 1
-    script:
-        "../scripts/gather.py"
+if config["table"] == "build":
+
+    rule gather:
+        input:
+            [grids.row_path(*row) for row in ROWS],
+        output:
+            grids.staged(grids.TABLE),
+        log:
+            "logs/gather.log",
+        params:
+            rows=ROWS,
+            deltas=DELTAS,
+            table_config=grids.table_config(config),
+        threads: 1
+        script:
+            "../scripts/gather.py"
+
+else:  # table: shipped -- no solves: the table shipped with vpswim (vpswim.shipped)
+
+    rule shipped_table:
+        input:
+            str(shipped.require_shipped("config key table is 'shipped'")),
+        output:
+            grids.staged(grids.TABLE),
+        log:
+            "logs/shipped_table.log",
+        threads: 1
+        script:
+            "../scripts/shipped_table.py"
 
 
 rule fields:
@@ -50,7 +68,7 @@ rule fields:
     params:
         point=lambda w: FIELDS[w.name],
         method=config["method"],
-        resolution=config["resolution"],
+        resolution=config["fields"].get("resolution", config["resolution"]),
     threads: 1
     wildcard_constraints:
         name="|".join(map(re.escape, FIELDS)) or "$^",

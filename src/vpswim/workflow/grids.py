@@ -191,5 +191,5 @@ def data_targets(config: Mapping) -> list[str]:
     """
     sweeps = [f"results/sweeps/{name}.nc" for name in config["sweeps"]]
     fields = [f"results/fields/{name}.nc" for name in field_cases(config)]
-    rows_ = [row_path(*row) for row in rows(config)]
+    rows_ = [row_path(*row) for row in rows(config)] if config["table"] == "build" else []
     return [*rows_, *(staged(p) for p in (TABLE, *sweeps)), TABLE, *sweeps, *fields]
