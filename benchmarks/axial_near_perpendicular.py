@@ -25,7 +25,8 @@ import yaml
 from _output import write_result
 
 from vpswim.cylinder import conic, solve_cylinder
-from vpswim.workflow_config import check_config, delta_values
+from vpswim.workflow.config import check_config
+from vpswim.workflow.grids import delta_values
 
 
 def timed(n: float, Bi: float, delta: float, method: str, resolution: str):

@@ -42,7 +42,8 @@ import yaml
 from _output import write_result
 
 from vpswim.cylinder import METHODS, solve_cylinder
-from vpswim.workflow_config import check_config, points
+from vpswim.workflow.config import check_config
+from vpswim.workflow.grids import points
 
 #: The case set: name -> (n, Bi, delta); weighted to what is slow for ALG2 (large Bi,
 #: delta = pi/2, the window).

@@ -24,12 +24,13 @@ import yaml
 from synthetic import synthetic_table
 from workflow_copy import copy_workflow
 
-from vpswim import workflow_config as wc
 from vpswim.htmlreport import CATEGORY
 from vpswim.io import read_netcdf, write_netcdf_atomic
+from vpswim.workflow import grids as wc
+from vpswim.workflow.config import check_config
 
 ROOT = Path(__file__).resolve().parents[1]
-COARSE = wc.check_config(yaml.safe_load((ROOT / "config" / "coarse.yaml").read_text()))
+COARSE = check_config(yaml.safe_load((ROOT / "config" / "coarse.yaml").read_text()))
 PROBE = Path(__file__).with_name("report_probe.js")
 QUICK = ("--configfile", "config/coarse.yaml", "--config", "table=shipped")
 

@@ -138,7 +138,8 @@ def test_cli_swim_defaults_to_the_shipped_table(built_table, monkeypatch, capsys
     default = _json(capsys, argv)
     assert default == _json(capsys, [*argv, "--forces", "default"])
     assert default == _json(capsys, [*argv, "--forces", str(built_table)])
-    assert default["W_s"] != _json(capsys, [*argv, "--forces", "newtonian"])["W_s"]
+    assert main([*argv, "--forces", "newtonian"]) == 2  # (2.7) has no yield stress: refused
+    assert "--Bs must be 0 with --forces newtonian" in capsys.readouterr().err
 
 
 def test_cli_without_a_shipped_table_says_how_to_make_one(tmp_path, monkeypatch, capsys):

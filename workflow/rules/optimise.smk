@@ -4,9 +4,9 @@ from vpswim._checks import ParameterError
 
 
 # Jobs by name, n<n>_Bs<B_s> -> (n, B_s); each n must be a row of the table.
-OPTIMISE = {f"n{wc.token(n)}_Bs{wc.token(B)}": (float(n), float(B))
+OPTIMISE = {f"n{grids.token(n)}_Bs{grids.token(B)}": (float(n), float(B))
             for n in config.get("optimise", {}).get("n", [])
-            for B in wc.unique_sorted(config["optimise"]["B_s"])}
+            for B in grids.unique_sorted(config["optimise"]["B_s"])}
 _unknown_n = {n for n, _ in OPTIMISE.values()} - {float(n) for n in config["grid"]["n"]}
 if config["force_law"] == "table" and _unknown_n:
     raise ParameterError(f"config key optimise.n has {sorted(_unknown_n)} not in grid.n "
@@ -22,7 +22,7 @@ localrules:
 
 rule optimise:
     input:
-        [] if config["force_law"] == "newtonian" else ["results/table.nc"],
+        [] if config["force_law"] == "newtonian" else [grids.staged(grids.TABLE)],
     output:
         "results/optimise/{name}.nc",
     log:

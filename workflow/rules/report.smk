@@ -25,7 +25,7 @@ rule report_pages:
             )
             for k in FIGURE_NUMBERS
         ],
-        table="results/table.nc",
+        table=grids.staged(grids.TABLE),
         validation="results/validation.csv",
     output:
         validation=report(

@@ -1,4 +1,4 @@
-"""Rule shipped_table: the force table shipped with vpswim -> results/table.nc (no solves)."""
+"""Rule shipped_table: the table shipped with vpswim -> results/staged/table.nc (no solves)."""
 
 import logging
 from typing import TYPE_CHECKING
