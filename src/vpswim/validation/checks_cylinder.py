@@ -18,6 +18,7 @@ from vpswim.validation.check import (
     NotChecked,
     plastic_extrapolate,
 )
+from vpswim.validation.per_n import per_n
 from vpswim.waveforms import make_waveform
 
 HALF_PI = 0.5 * math.pi
@@ -71,25 +72,18 @@ def axial_exact(inp: Inputs) -> list[Check]:
             radius.evaluate(lambda: one(radius, 1, 0.02))]
 
 
-def powerlaw_axial(inp: Inputs) -> list[Check]:
+@per_n("cylinder.powerlaw_axial", "(2.8)",
+       "F_z(delta = 0, n, Bi -> 0) = -2 pi (1/n - 1)^n for n < 1 (magnitude); table at its "
+       "smallest Bi", lambda n: 2.0 * math.pi * (1.0 / n - 1.0) ** n, where=lambda n: n < 1.0)
+def powerlaw_axial(inp: Inputs, claim: Claim, n: float) -> Check:
     """(2.8): the power-law axial drag, from (A8) at Bi -> 0 and from the table at Bi_min."""
-    out = []
-    for n in inp.n_or_nan(where=lambda n: n < 1.0):
-        claim = Claim(f"cylinder.powerlaw_axial[n={n:g}]", "cylinder", "(2.8)",
-                      "F_z(delta = 0, n, Bi -> 0) = -2 pi (1/n - 1)^n for n < 1 (magnitude); "
-                      "table at its smallest Bi", 2.0 * math.pi * (1.0 / n - 1.0) ** n)
-
-        def check(n=n, claim=claim) -> Check:
-            Bi, Fz = inp.column("Fz", n, 0.0)
-            exact = 2.0 * math.pi * plug_radius(n, Bi[0]) * Bi[0]
-            limit = 2.0 * math.pi * plug_radius(n, 1e-12) * 1e-12
-            gap = abs(exact / claim.paper - 1.0)
-            note = (f"Bi = {Bi[0]:.4g}; exact (A8) there {exact:.5g} (finite-Bi gap {gap:.2%}); "
-                    f"(A8) at Bi = 1e-12: {limit:.6g}")
-            return claim.compare(abs(Fz[0]), rel=gap + 0.01, note=note)
-
-        out.append(claim.evaluate(check))
-    return out
+    Bi, Fz = inp.column("Fz", n, 0.0)
+    exact = 2.0 * math.pi * plug_radius(n, Bi[0]) * Bi[0]
+    limit = 2.0 * math.pi * plug_radius(n, 1e-12) * 1e-12
+    gap = abs(exact / claim.paper - 1.0)
+    note = (f"Bi = {Bi[0]:.4g}; exact (A8) there {exact:.5g} (finite-Bi gap {gap:.2%}); "
+            f"(A8) at Bi = 1e-12: {limit:.6g}")
+    return claim.compare(abs(Fz[0]), rel=gap + 0.01, note=note)
 
 
 def newtonian_trend(inp: Inputs) -> list[Check]:
@@ -120,46 +114,30 @@ def newtonian_trend(inp: Inputs) -> list[Check]:
     return out
 
 
-def thickening_scaling(inp: Inputs) -> list[Check]:
+@per_n("cylinder.thickening_scaling", "§2.1.1, figure 2c",
+       "n > 1, Bi << 1: |F_x(pi/2)| ~ Bi^(1 - 1/n); d log|F_x|/d log Bi between the two "
+       "smallest Bi", lambda n: 1.0 - 1.0 / n, where=lambda n: n > 1.0)
+def thickening_scaling(inp: Inputs, claim: Claim, n: float) -> Check:
     """§2.1.1: for n > 1 the drag vanishes like Bi^(1 - 1/n) as Bi -> 0 (figure 2c)."""
-    out = []
-    for n in inp.n_or_nan(where=lambda n: n > 1.0):
-        claim = Claim(f"cylinder.thickening_scaling[n={n:g}]", "cylinder", "§2.1.1, figure 2c",
-                      "n > 1, Bi << 1: |F_x(pi/2)| ~ Bi^(1 - 1/n); d log|F_x|/d log Bi between "
-                      "the two smallest Bi", 1.0 - 1.0 / n)
-
-        def check(n=n, claim=claim) -> Check:
-            Bi, Fx = inp.column("Fx", n, HALF_PI)
-            if Bi.size < 2 or Bi[1] > BI_VISCOUS:
-                raise NotChecked(f"fewer than two tabulated Bi <= {BI_VISCOUS:g}")
-            slope = float(np.diff(np.log(np.abs(Fx[:2])))[0] / np.diff(np.log(Bi[:2]))[0])
-            axial = [plug_radius(n, b) * b for b in Bi[:2]]
-            ref = float(np.diff(np.log(axial))[0] / np.diff(np.log(Bi[:2]))[0])
-            note = (f"Bi = {Bi[0]:.3g}, {Bi[1]:.3g}; the exact axial drag (A8) has slope "
-                    f"{ref:.3f} there")
-            return claim.compare(slope, abs=0.1, note=note)
-
-        out.append(claim.evaluate(check))
-    return out
+    Bi, Fx = inp.column("Fx", n, HALF_PI)
+    if Bi.size < 2 or Bi[1] > BI_VISCOUS:
+        raise NotChecked(f"fewer than two tabulated Bi <= {BI_VISCOUS:g}")
+    slope = float(np.diff(np.log(np.abs(Fx[:2])))[0] / np.diff(np.log(Bi[:2]))[0])
+    axial = [plug_radius(n, b) * b for b in Bi[:2]]
+    ref = float(np.diff(np.log(axial))[0] / np.diff(np.log(Bi[:2]))[0])
+    note = f"Bi = {Bi[0]:.3g}, {Bi[1]:.3g}; the exact axial drag (A8) has slope {ref:.3f} there"
+    return claim.compare(slope, abs=0.1, note=note)
 
 
-def plastic_transverse(inp: Inputs) -> list[Check]:
+@per_n("cylinder.plastic_transverse", "§3.2, (3.6)",
+       "plastic limit f_x(pi/2) = lim |F_x(pi/2)|/Bi = 4(pi + 2 sqrt 2)", FX_PLASTIC)
+def plastic_transverse(inp: Inputs, claim: Claim, n: float) -> Check:
     """f_x(pi/2) = 4(pi + 2 sqrt 2): |Fx|/Bi at delta = pi/2 extrapolated in Bi^(-1/(n+1))."""
-    out = []
-    for n in inp.n_or_nan():
-        claim = Claim(f"cylinder.plastic_transverse[n={n:g}]", "cylinder", "§3.2, (3.6)",
-                      "plastic limit f_x(pi/2) = lim |F_x(pi/2)|/Bi = 4(pi + 2 sqrt 2)",
-                      FX_PLASTIC)
-
-        def check(n=n, claim=claim) -> Check:
-            Bi, Fx = inp.column("Fx", n, HALF_PI)
-            limit, err = plastic_extrapolate(Bi, np.abs(Fx) / Bi, n)
-            note = (f"linear fit in Bi^(-1/(n+1)) over Bi = {_bis(Bi)}; extrapolation "
-                    f"uncertainty {err:.3g}; at Bi = {Bi[-1]:.4g}: {abs(Fx[-1]) / Bi[-1]:.5g}")
-            return claim.compare(limit, rel=0.02, note=note)
-
-        out.append(claim.evaluate(check))
-    return out
+    Bi, Fx = inp.column("Fx", n, HALF_PI)
+    limit, err = plastic_extrapolate(Bi, np.abs(Fx) / Bi, n)
+    note = (f"linear fit in Bi^(-1/(n+1)) over Bi = {_bis(Bi)}; extrapolation uncertainty "
+            f"{err:.3g}; at Bi = {Bi[-1]:.4g}: {abs(Fx[-1]) / Bi[-1]:.5g}")
+    return claim.compare(limit, rel=0.02, note=note)
 
 
 def window_slope(inp: Inputs) -> list[Check]:
@@ -293,77 +271,61 @@ def window_width(inp: Inputs) -> list[Check]:
     return out
 
 
-def window_monotone(inp: Inputs) -> list[Check]:
+@per_n("cylinder.window_monotone", "figure 8, App. A.2-A.3",
+       f"at Bi >= {BI_PLASTIC:g} and 0 < delta <= {MONOTONE_DELTA:g}, tan delta_f = |F_x/F_z| "
+       "never exceeds its values at larger delta (largest relative overshoot over the rows)", 0.0)
+def window_monotone(inp: Inputs, claim: Claim, n: float) -> Check:
     """Figure 8: across the window delta_f rises monotonically with delta to its plateau."""
-    out = []
-    for n in inp.n_or_nan():
-        claim = Claim(f"cylinder.window_monotone[n={n:g}]", "cylinder", "figure 8, App. A.2-A.3",
-                      f"at Bi >= {BI_PLASTIC:g} and 0 < delta <= {MONOTONE_DELTA:g}, tan delta_f "
-                      "= |F_x/F_z| never exceeds its values at larger delta (largest relative "
-                      "overshoot over the rows)", 0.0)
-
-        def check(n=n, claim=claim) -> Check:
-            ds = inp.need_table()
-            i = inp.n_index(n)
-            delta = np.asarray(ds["delta"].values, float)
-            on = (delta > 0) & (delta <= MONOTONE_DELTA)
-            if on.sum() < 3:
-                raise NotChecked(f"fewer than three tabulated 0 < delta <= {MONOTONE_DELTA:g}")
-            worst, where, rows, bad = 0.0, "", 0, 0
-            for j, Bi in enumerate(ds["Bi"].values):
-                if Bi < BI_PLASTIC:
-                    continue
-                t = np.abs(ds["Fx"].values[i, j, on] / ds["Fz"].values[i, j, on])
-                ahead = np.maximum.accumulate(t[:0:-1])[::-1]  # max of t over larger delta
-                over = t[:-1] / ahead - 1.0
-                k = int(np.argmax(over))
-                rows += 1
-                bad += int(over[k] > MONOTONE_TOL)
-                if over[k] > worst:
-                    worst, where = float(over[k]), f"Bi = {Bi:.4g}, delta = {delta[on][k]:.3g}"
-            if not rows:
-                raise NotChecked(f"no tabulated Bi >= {BI_PLASTIC:g}")
-            note = (f"worst at {where or 'none'}; {bad} of {rows} rows overshoot by more than "
-                    f"{MONOTONE_TOL:.0%}")
-            return claim.verdict(worst, worst <= MONOTONE_TOL, f"<= {MONOTONE_TOL:g}", note)
-
-        out.append(claim.evaluate(check))
-    return out
+    ds = inp.need_table()
+    i = inp.n_index(n)
+    delta = np.asarray(ds["delta"].values, float)
+    on = (delta > 0) & (delta <= MONOTONE_DELTA)
+    if on.sum() < 3:
+        raise NotChecked(f"fewer than three tabulated 0 < delta <= {MONOTONE_DELTA:g}")
+    worst, where, rows, bad = 0.0, "", 0, 0
+    for j, Bi in enumerate(ds["Bi"].values):
+        if Bi < BI_PLASTIC:
+            continue
+        t = np.abs(ds["Fx"].values[i, j, on] / ds["Fz"].values[i, j, on])
+        ahead = np.maximum.accumulate(t[:0:-1])[::-1]  # max of t over larger delta
+        over = t[:-1] / ahead - 1.0
+        k = int(np.argmax(over))
+        rows += 1
+        bad += int(over[k] > MONOTONE_TOL)
+        if over[k] > worst:
+            worst, where = float(over[k]), f"Bi = {Bi:.4g}, delta = {delta[on][k]:.3g}"
+    if not rows:
+        raise NotChecked(f"no tabulated Bi >= {BI_PLASTIC:g}")
+    note = (f"worst at {where or 'none'}; {bad} of {rows} rows overshoot by more than "
+            f"{MONOTONE_TOL:.0%}")
+    return claim.verdict(worst, worst <= MONOTONE_TOL, f"<= {MONOTONE_TOL:g}", note)
 
 
-def plastic_axial_slope(inp: Inputs) -> list[Check]:
+@per_n("cylinder.plastic_axial_slope", "(3.7), figure 9e",
+       "outside the window f_z(delta) = lim |F_z|/Bi ~ A (pi/2 - delta) with A ~ 4.4", A_FZ)
+def plastic_axial_slope(inp: Inputs, claim: Claim, n: float) -> Check:
     """(3.7): f_z(delta) ~ A (pi/2 - delta), A ~ 4.4, fitted to the plastic limit."""
-    out = []
-    for n in inp.n_or_nan():
-        claim = Claim(f"cylinder.plastic_axial_slope[n={n:g}]", "cylinder", "(3.7), figure 9e",
-                      "outside the window f_z(delta) = lim |F_z|/Bi ~ A (pi/2 - delta) with "
-                      "A ~ 4.4", A_FZ)
-
-        def check(n=n, claim=claim) -> Check:
-            ds = inp.need_table()
-            Bi = np.asarray(ds["Bi"].values, float)
-            big = Bi[Bi >= BI_PLASTIC]
-            if big.size < 3:
-                raise NotChecked(f"fewer than three tabulated Bi >= {BI_PLASTIC:g}")
-            delta = np.asarray(ds["delta"].values, float)
-            outside = delta[window_coordinate(delta, n, big[-3]) >= S_OUTER]
-            if outside.size < 4 or outside[0] > 0.3:
-                raise NotChecked(f"fewer than four tabulated delta outside the window "
-                                 f"(s >= {S_OUTER:g}) at Bi = {big[-3]:.4g}, or none below 0.3")
-            f_z = np.array([plastic_extrapolate(Bi, np.abs(inp.column("Fz", n, d)[1]) / Bi, n)[0]
-                            for d in outside])
-            u = HALF_PI - outside
-            A = float(np.trapezoid(f_z * u, outside) / np.trapezoid(u * u, outside))
-            rms = math.sqrt(np.trapezoid((f_z - A * u) ** 2, outside) / (outside[-1] - outside[0]))
-            note = (f"f_z extrapolated linearly in Bi^(-1/(n+1)) at each delta in "
-                    f"[{outside[0]:.3g}, pi/2]; least squares over delta (trapezoid rule); "
-                    f"rms misfit {rms:.3g}; f_z(delta_min) = {f_z[0]:.4g} (2 pi = 6.283); "
-                    f"local slope f_z/(pi/2 - delta) at delta = {outside[-2]:.3g}: "
-                    f"{f_z[-2] / u[-2]:.4g} (sets the log terms of (3.11))")
-            return claim.compare(A, rel=0.05, note=note)
-
-        out.append(claim.evaluate(check))
-    return out
+    ds = inp.need_table()
+    Bi = np.asarray(ds["Bi"].values, float)
+    big = Bi[Bi >= BI_PLASTIC]
+    if big.size < 3:
+        raise NotChecked(f"fewer than three tabulated Bi >= {BI_PLASTIC:g}")
+    delta = np.asarray(ds["delta"].values, float)
+    outside = delta[window_coordinate(delta, n, big[-3]) >= S_OUTER]
+    if outside.size < 4 or outside[0] > 0.3:
+        raise NotChecked(f"fewer than four tabulated delta outside the window "
+                         f"(s >= {S_OUTER:g}) at Bi = {big[-3]:.4g}, or none below 0.3")
+    f_z = np.array([plastic_extrapolate(Bi, np.abs(inp.column("Fz", n, d)[1]) / Bi, n)[0]
+                    for d in outside])
+    u = HALF_PI - outside
+    A = float(np.trapezoid(f_z * u, outside) / np.trapezoid(u * u, outside))
+    rms = math.sqrt(np.trapezoid((f_z - A * u) ** 2, outside) / (outside[-1] - outside[0]))
+    note = (f"f_z extrapolated linearly in Bi^(-1/(n+1)) at each delta in "
+            f"[{outside[0]:.3g}, pi/2]; least squares over delta (trapezoid rule); "
+            f"rms misfit {rms:.3g}; f_z(delta_min) = {f_z[0]:.4g} (2 pi = 6.283); "
+            f"local slope f_z/(pi/2 - delta) at delta = {outside[-2]:.3g}: "
+            f"{f_z[-2] / u[-2]:.4g} (sets the log terms of (3.11))")
+    return claim.compare(A, rel=0.05, note=note)
 
 
 def tanner(inp: Inputs) -> list[Check]:

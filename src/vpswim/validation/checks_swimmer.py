@@ -23,6 +23,7 @@ from vpswim.forcelaw import NewtonianLaw
 from vpswim.kinematics import arclength
 from vpswim.swimmer import swim
 from vpswim.validation.check import Check, Claim, Inputs, NotChecked
+from vpswim.validation.per_n import per_n
 from vpswim.waveforms import Waveform, make_waveform, shape, with_amplitude
 
 #: The paper's value of J (3.12) for the sinusoid (§3.2).
@@ -92,28 +93,19 @@ def burrowing_window(inp: Inputs) -> list[Check]:
                            "; ".join(f"{k}: {v:.4f}" for k, v in values.items()))]
 
 
-def burrowing_deficit_check(inp: Inputs) -> list[Check]:
+@per_n("swimmer.burrowing_deficit", "(3.17), figure 3d",
+       f"sinusoid, a > 0.12, B_s = {B_S_LARGE:g}: (1 - W_s)/E -> 1 (max |ratio - 1| over a = "
+       + ", ".join(f"{a:g}" for a in A_BURROW) + ")", 0.0)
+def burrowing_deficit_check(inp: Inputs, claim: Claim, n: float) -> Check:
     """(3.17): 1 - W_s -> E(a, n, B_s) in the burrowing limit, with the table's law."""
-    out = []
-    for n in inp.n_or_nan():
-        claim = Claim(f"swimmer.burrowing_deficit[n={n:g}]", "swimmer", "(3.17), figure 3d",
-                      f"sinusoid, a > 0.12, B_s = {B_S_LARGE:g}: (1 - W_s)/E -> 1 (max |ratio - "
-                      "1| over a = " + ", ".join(f"{a:g}" for a in A_BURROW) + ")", 0.0)
-
-        def check(n=n, claim=claim) -> Check:
-            ratios, sources = [], set()
-            for a in A_BURROW:
-                p = inp.swimmer("sine", {}, n, B_S_LARGE, a)
-                ratios.append((1.0 - p.W_s) / burrowing_deficit(make_waveform("sine", a), n,
-                                                                 B_S_LARGE))
-                sources.add(p.source)
-            dev = max(abs(r - 1.0) for r in ratios)
-            note = ("ratios " + ", ".join(f"{r:.3f}" for r in ratios) + "; "
-                    + ", ".join(sorted(sources)))
-            return claim.verdict(dev, dev <= 0.2, "abs 0.2", note)
-
-        out.append(claim.evaluate(check))
-    return out
+    ratios, sources = [], set()
+    for a in A_BURROW:
+        p = inp.swimmer("sine", {}, n, B_S_LARGE, a)
+        ratios.append((1.0 - p.W_s) / burrowing_deficit(make_waveform("sine", a), n, B_S_LARGE))
+        sources.add(p.source)
+    dev = max(abs(r - 1.0) for r in ratios)
+    note = "ratios " + ", ".join(f"{r:.3f}" for r in ratios) + "; " + ", ".join(sorted(sources))
+    return claim.verdict(dev, dev <= 0.2, "abs 0.2", note)
 
 
 def peak_efficiency(inp: Inputs) -> list[Check]:
