@@ -14,8 +14,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 
 from vpswim.figures import style
-from vpswim.figures._data import figure_options, find_sweeps, require
-from vpswim.figures._panels import N_PANELS, bs_lines, label_panels, n_panels
+from vpswim.figures._sine_panels import sine_panels
 from vpswim.forcelaw import NewtonianLaw
 from vpswim.swimmer import sweep
 
@@ -26,26 +25,17 @@ DEFAULTS: dict = {}
 
 def make(data: Mapping[str, xr.Dataset], config: Mapping | None = None) -> Figure:
     """Build figure 5 from the sinusoidal sweep; it takes no ``config`` options."""
-    require(data, INPUTS, "figure 5")
-    figure_options(DEFAULTS, config, "figure 5")
-    sine = find_sweeps(data, "sine", "figure 5")[0]
-    a = sine["a"].values
-    with style.rc():
-        fig = style.new_figure(2.3)
-        axes = n_panels(fig)
-        for ax, n in zip(axes, N_PANELS, strict=True):
-            bs_lines(ax, sine, sine["eta"], n)
+    with sine_panels(data, config, "figure 5", INPUTS, DEFAULTS,
+                     lambda sine: sine["eta"]) as (fig, axes, sine):
+        a = sine["a"].values
+        for ax in axes:
             ax.plot(a, 1.0 / sine["Q"].values, ls="--", color=style.THEORY_COLOR, lw=1.5,
                     label=r"$1/Q$")
-            ax.set_xscale("log")
-            ax.set_xlabel(r"$a$")
         axes[1].plot(a, newtonian_efficiency(a), "k:", lw=1.5, label="Newtonian")
         axes[0].set_ylim(0.0, 1.0)
         axes[0].set_ylabel(r"$\eta$")
         axes[0].legend(loc="center left")
         axes[1].legend(loc="center left")
-        label_panels(axes)
-        style.bs_colorbar(fig, axes)
     return fig
 
 
