@@ -1,6 +1,6 @@
 # vpswim workflow: the full figure set of Hewitt & Balmforth (2022) at figure-grade accuracy.
 # Rebuild everything with `snakemake -j2`; edit a grid and rerun: only new points are solved.
-# Every key, its meaning and its allowed range: workflow/schemas/config.schema.yaml.
+# Every key, its meaning and its allowed range: src/vpswim/workflow/config.schema.yaml.
 
 method: conic          # cylinder solver: conic (fast) or alg2 (the paper's method)
 resolution: default    # coarse | default | paper | integer; failures retry one preset finer

@@ -8,9 +8,9 @@ scheduler-subsample: 100
 printshellcmds: true
 keep-going: false
 show-failed-logs: true
-# Rerun a job when its inputs are newer, its params (the config values it uses) change or
-# its set of inputs changes. Not on "code": editing a script's comment must not re-solve
-# thousands of points. After changing the solver itself, rerun with `--forcerun solve`.
+# Rerun a job when its inputs are newer, its params (the config values it uses, and for the
+# solve rule the solver settings with the solver's source revision) change or its set of
+# inputs changes. Not on "code": editing a script's comment must not re-solve thousands of points.
 rerun-triggers: [mtime, params, input]
 # A run killed at any moment (SIGKILL, power loss) resumes with plain `snakemake -j2`:
 # every output is written to a temporary file and renamed, so no half-written file exists;

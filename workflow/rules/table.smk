@@ -47,10 +47,14 @@ if config["table"] == "build":
             "../scripts/gather.py"
 
 else:  # table: shipped -- no solves: the table shipped with vpswim (vpswim.shipped)
+    try:
+        SHIPPED = str(shipped.require_shipped("config key table is 'shipped'"))
+    except ParameterError as exc:
+        sys.exit(f"vpswim: {exc}")  # one line, before any job
 
     rule shipped_table:
         input:
-            str(shipped.require_shipped("config key table is 'shipped'")),
+            SHIPPED,
         output:
             grids.staged(grids.TABLE),
         log:

@@ -1,4 +1,5 @@
-# The paper's quantitative claims checked against the force table and the swimmer sweeps:
+# The paper's quantitative claims checked against the force table, the swimmer sweeps and the
+# optimal gaits:
 # vpswim.validation renders results/validation.md and results/validation.csv.
 
 
@@ -6,6 +7,7 @@ rule validation:
     input:
         table=grids.staged(grids.TABLE),
         sweeps=[grids.staged(f"results/sweeps/{name}.nc") for name in config["sweeps"]],
+        optimised=[f"results/optimise/{name}.nc" for name in OPTIMISE],
     output:
         md="results/validation.md",
         csv="results/validation.csv",
@@ -13,6 +15,7 @@ rule validation:
         "logs/validation.log",
     params:
         sweep_names=list(config["sweeps"]),
+        optimise_names=list(OPTIMISE),
     threads: 1
     script:
         "../scripts/validation.py"

@@ -1,4 +1,4 @@
-"""Rule validation: the force table and the swimmer sweeps -> results/validation.{md,csv}."""
+"""Rule validation: the force table, sweeps and optimal gaits -> results/validation.{md,csv}."""
 
 import logging
 from typing import TYPE_CHECKING
@@ -14,7 +14,9 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
 table = read_netcdf(snakemake.input.table)
 sweeps = {name: read_netcdf(path)
           for name, path in zip(snakemake.params.sweep_names, snakemake.input.sweeps, strict=True)}
-checks = run_checks(table, sweeps)
+optimised = {name: read_netcdf(path) for name, path in
+             zip(snakemake.params.optimise_names, snakemake.input.optimised, strict=True)}
+checks = run_checks(table, sweeps, optimised)
 logging.info("validation: %s", summary(checks))
 provenance = {"table": "results/table.nc",
               **{f"table {k}": str(table.attrs[k]) for k in
