@@ -3,10 +3,9 @@
 import logging
 from typing import TYPE_CHECKING
 
-from vpswim.forcelaw import NewtonianLaw
 from vpswim.io import write_netcdf_atomic
 from vpswim.optimise import optimise, optimum_record
-from vpswim.table import ForceTable
+from vpswim.workflow.laws import job_force_law
 
 if TYPE_CHECKING:
     from snakemake.iocontainers import snakemake
@@ -14,10 +13,7 @@ if TYPE_CHECKING:
 logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 case = snakemake.params.case
-if case["force_law"] == "newtonian":
-    law, label = NewtonianLaw(), "newtonian"
-else:
-    law, label = ForceTable.from_netcdf(snakemake.input[0]), str(snakemake.input[0])
+law, label = job_force_law(case["force_law"], snakemake.input)
 logging.info("optimise %s: n = %g, B_s = %g, force law %s", snakemake.wildcards.name,
              case["n"], case["B_s"], label)
 opt = optimise(case["n"], case["B_s"], law, modes=case["modes"],

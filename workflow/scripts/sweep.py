@@ -5,10 +5,9 @@ import sys
 from typing import TYPE_CHECKING
 
 from vpswim._checks import ParameterError
-from vpswim.forcelaw import NewtonianLaw
 from vpswim.io import provenance, write_netcdf_atomic
 from vpswim.swimmer import sweep
-from vpswim.table import ForceTable
+from vpswim.workflow.laws import job_force_law
 
 if TYPE_CHECKING:
     from snakemake.iocontainers import snakemake
@@ -17,11 +16,7 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 spec = snakemake.params.sweep
 try:
-    if spec["force_law"] == "newtonian":
-        law, label = NewtonianLaw(), "newtonian"
-    else:
-        law = ForceTable.from_netcdf(snakemake.input[0])
-        label = snakemake.params.table_name
+    law, label = job_force_law(spec["force_law"], snakemake.input, snakemake.params.table_name)
     logging.info("sweep %s: %d n x %d B_s x %d a, force law %s", snakemake.wildcards.name,
                  len(spec["n"]), len(spec["B_s"]), len(spec["a"]), label)
     ds = sweep(spec["waveform"], spec["a"], spec["n"], spec["B_s"], law,
