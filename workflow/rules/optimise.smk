@@ -45,8 +45,7 @@ rule figure10:
         expand("results/optimise/{name}.nc", name=list(OPTIMISE)),
     output:
         pdf="results/figures/fig10.pdf",
-        png=report("results/figures/fig10.png", caption="../report/fig10.rst",
-                   category="swimmer"),
+        png="results/figures/fig10.png",  # flagged for the report in report.smk
     log:
         "logs/figures/fig10.log",
     params:
