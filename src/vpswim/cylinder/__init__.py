@@ -123,7 +123,7 @@ def _code(path: Path) -> str:
     with path.open("rb") as fh:
         for tok in tokenize.tokenize(fh.readline):
             if tok.type == tokenize.COMMENT:
-                (row, col), _ = tok.start, tok.end
+                row, col = tok.start
                 lines[row - 1] = lines[row - 1][:col]
     return "\n".join(line.rstrip() for line in lines if line.strip())
 
