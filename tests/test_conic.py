@@ -281,13 +281,17 @@ def test_window_law_trend(n: float) -> None:
 
 
 def test_powerlaw_axial_limit() -> None:
-    """n < 1, delta = 0: Fz -> -2 pi (1/n - 1)^n as Bi -> 0 (2.8), with R grown to the plug."""
+    """n < 1, delta = 0: Fz -> -2 pi (1/n - 1)^n as Bi -> 0 (2.8). At Bi = 1e-3 the plug
+    radius is 1007 and R ends where the flow beyond dissipates conic.TAIL_SHARE of D: the
+    default preset's F_z is then within that share of the exact axial force (A7)-(A8)."""
     limit = float(powerlaw_axial_force(0.5))
     sols = [_solve(0.5, Bi, 0.0) for Bi in (1e-1, 1e-2, 1e-3)]
     errors = [abs(s.Fz / limit - 1.0) for s in sols]
     assert errors[0] > errors[1] > errors[2]
     assert errors[2] < 0.03
-    assert sols[2].grid["R"] > 1000.0
+    default = _solve(0.5, 1e-3, 0.0, resolution="default")
+    assert default.grid["R"] < axial.plug_radius(0.5, 1e-3)
+    assert default.Fz == pytest.approx(axial.axial_solution(0.5, 1e-3).Fz, rel=conic.TAIL_SHARE)
 
 
 def test_presets_and_radii() -> None:

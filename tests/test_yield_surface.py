@@ -49,3 +49,30 @@ def test_inner_plug_and_resampling():
     assert table.shape == THETA_TABLE.shape
     np.testing.assert_allclose(table, table[0])
     np.testing.assert_allclose(resample(theta, np.cos(theta)), np.cos(THETA_TABLE), atol=0.01)
+
+
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_dissipation_yield_radius_of_the_axial_flow_ignores_plug_noise(n):
+    """The exact axial flow (A7)-(A8): the radius past which the outward dissipation is below
+    a share 1e-9 of the total lies within a cell of r_p; noise in the plug (gdot ~ tol at
+    every node out to 10 r_p, as an interior-point iterate leaves it) moves it by nothing
+    while the noise's sum stays below the tail, however far the noise extends."""
+    from vpswim.cylinder.yield_surface import dissipation_yield_radius
+    from vpswim.rheology import dissipation
+
+    Bi = 5.0
+    sol = axial_solution(n, Bi)
+    r = np.geomspace(1.0, 10.0 * sol.r_p, 401)
+    gd = sol.gammadot(r)
+    density = dissipation(gd, n, Bi) * r * np.gradient(r)
+    tail = np.array([1e-9 * density.sum()])
+    exact = dissipation_yield_radius(r, density[:, None], tail, gd[:, None], n)[0]
+    i = np.searchsorted(r, sol.r_p)
+    assert r[i - 1] <= exact <= r[i + 1]
+    plug = r > sol.r_p
+    noise = np.where(plug, 0.5 * tail[0] / plug.sum(), 0.0)
+    noisy = dissipation_yield_radius(r, (density + noise)[:, None], tail,
+                                     (gd + plug * 1e-8)[:, None], n)[0]
+    assert noisy == pytest.approx(exact, abs=1e-12)
+    loud = dissipation_yield_radius(r, (density + 4.0 * noise)[:, None], tail, gd[:, None], n)
+    assert loud[0] > sol.r_p * 1.5  # the same noise above the tail is a yielded zone

@@ -74,10 +74,16 @@ PROBE = {"nr": 16, "ntheta": 16, "wall": WALL_FRACTION / 2, "quadrature": QUADRA
 MARGIN = 1.5
 #: Smallest outer radius of the probe (the weakly yielded zone reaches r ~ 2.3).
 R_PROBE_MIN = 4.0
-#: Relative stress deficit below which a quadrature point counts as unyielded.
-PLUG_TOL = 1e-4
-#: Strain rate, relative to its maximum, above which a point counts as yielded.
+#: A quadrature point can be yielded where its stress is within PLUG_TOL of Bi, or its strain
+#: rate above GDOT_TOL max(gdot): the iterate's plugs far from a yield surface (stress
+#: deficit > 0.1 %) leave gdot ~ tol there, whose sum over a large R can exceed a weak zone's
+#: dissipation (benchmarks/yield_radius.py).
+PLUG_TOL = 1e-3
 GDOT_TOL = 1e-4
+#: Beyond the outer yield radius the yielded points dissipate at most TAIL_SHARE of the
+#: smaller power component |F_k U_k| (or of D), shared among the rays by angle: a third of
+#: the 0.3 % accuracy target (benchmarks/yield_radius.py).
+TAIL_SHARE = 1e-3
 #: Clarabel's relative gap and feasibility tolerance: DEFAULT_TOL, or DEFAULT_TOL_POWER for
 #: n != 1 (rotated cones) at delta < SMALL_DELTA (benchmarks/window_tolerance.py).
 DEFAULT_TOL = 1e-8
@@ -170,16 +176,35 @@ def _nodal(disc: Discretisation, values: np.ndarray) -> np.ndarray:
 
 
 def _yielded(res: ConicResult, Bi: float) -> np.ndarray:
-    """Yielded quadrature points: tau >= Bi (1 - PLUG_TOL) or gdot >= GDOT_TOL max(gdot).
-
-    (The interior-point iterate leaves gdot ~ tol, not 0, in plugs.)
-    """
+    """Quadrature points that can be yielded: tau >= Bi (1 - PLUG_TOL) or gdot >= GDOT_TOL
+    max(gdot)."""
     return (res.tau >= Bi * (1.0 - PLUG_TOL)) | (res.gammadot >= GDOT_TOL * res.gammadot.max())
 
 
-def _outer_yield(disc: Discretisation, res: ConicResult, n: float, Bi: float) -> np.ndarray:
-    gd = _nodal(disc, np.where(_yielded(res, Bi), res.gammadot, 0.0))
-    return yield_surface.outer_yield_radius(disc.r, gd, n)
+def _outer_yield(disc: Discretisation, res: ConicResult, n: float, Bi: float,
+                 U: tuple[float, float]) -> np.ndarray:
+    """Outer yield radius on each ray (:func:`yield_surface.dissipation_yield_radius`):
+    beyond it the points of :func:`_yielded` dissipate at most TAIL_SHARE of the smaller
+    power component."""
+    size = len(disc.r) * len(disc.theta)
+    density = disc.weight * dissipation_density(res.gammadot, n, Bi)
+    nodal = np.bincount(disc.corner, weights=np.where(_yielded(res, Bi), density, 0.0),
+                        minlength=size)
+    power = min([abs(f * u) for f, u in zip(res.F, U, strict=True) if f * u != 0.0]
+                + [float(density.sum())])
+    angle = np.bincount(disc.corner, weights=disc.weight, minlength=size)
+    angle = angle.reshape(len(disc.r), -1).sum(axis=0)
+    return yield_surface.dissipation_yield_radius(
+        disc.r, nodal.reshape(len(disc.r), -1), TAIL_SHARE * power * angle / angle.sum(),
+        _nodal(disc, res.gammadot), n)
+
+
+def _drawn_gammadot(disc: Discretisation, res: ConicResult, Bi: float,
+                    r_y: np.ndarray) -> np.ndarray:
+    """Nodal gdot for the fields: that of :func:`_yielded` points, and zero beyond r_y."""
+    nodal = np.maximum(_nodal(disc, np.where(_yielded(res, Bi), res.gammadot, 0.0)), 0.0)
+    nodal[disc.r[:, None] > np.where(np.isnan(r_y), np.inf, r_y)[None, :]] = 0.0
+    return nodal
 
 
 @dataclass
@@ -208,7 +233,7 @@ def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
     disc = discretise(n, Bi, R, spec, U)
     res = solve_program(disc, n, Bi, U, *tols)
     log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
-    return _Level(disc, res, _outer_yield(disc, res, n, Bi), dissipation(disc, res, n, Bi))
+    return _Level(disc, res, _outer_yield(disc, res, n, Bi, U), dissipation(disc, res, n, Bi))
 
 
 def _inside(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
@@ -242,7 +267,7 @@ def settings(resolution: str | int) -> dict:
             "r_probe_min": R_PROBE_MIN, "grow": [GROW, MAX_GROW],
             "edge": [S_EDGE, R_EDGE, EDGE_BAND, EDGE_RADIAL],
             "shrink": SHRINK,
-            "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL,
+            "plug_tol": PLUG_TOL, "gdot_tol": GDOT_TOL, "tail_share": TAIL_SHARE,
             "tol": [DEFAULT_TOL, DEFAULT_TOL_POWER, SMALL_DELTA, WINDOW_GAP_TOL, SIGMA_TIGHT,
                     MIN_TOL],
             "gap_tol": GAP_TOL, "fore_aft_quadrature": FORE_AFT_QUADRATURE,
@@ -408,7 +433,6 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     # The certificate is the energy identity on the finest grid solved: how well the
     # solver reached that discrete optimum (the extrapolated F and D inherit it).
     energy_gap = abs(fine.D + float(np.dot(res.F, U))) / fine.D
-    gd_q = np.where(_yielded(res, Bi), res.gammadot, 0.0)
     fields = disc.nodal_fields(res.y, U)
     theta, u = unfold(disc, fields["u"], odd=True)
 
@@ -433,7 +457,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=residual,
         iterations=res.iterations, seconds=0.0, converged=converged, reason=reason,
         method="conic", r=disc.r, theta=theta, u=u, v=even(fields["v"]), w=even(fields["w"]),
-        gammadot=even(np.maximum(_nodal(disc, gd_q), 0.0)), tau=even(_nodal(disc, res.tau)),
+        gammadot=even(_drawn_gammadot(disc, res, Bi, r_y)), tau=even(_nodal(disc, res.tau)),
         r_yield=yield_surface.resample(theta, even(r_y)),
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "R": R,
               "wall_fraction": wall_fraction(spec["wall"], wall_layer(n, Bi)),

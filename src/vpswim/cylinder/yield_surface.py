@@ -27,15 +27,39 @@ def outer_yield_radius(
     NaN where the yielded zone reaches ``r[-1]`` (the domain is too small), and
     ``r[0]`` where no point is yielded.
     """
-    r = np.asarray(r, dtype=float)
     yielded = ~plug_mask(gammadot, threshold)
-    n_r = len(r)
-    last = np.where(yielded.any(axis=0), n_r - 1 - np.argmax(yielded[::-1], axis=0), -1)
-    out = np.full(yielded.shape[1], np.nan)
+    return _radius_past(np.asarray(r, dtype=float), np.asarray(gammadot), n, _last(yielded))
+
+
+def dissipation_yield_radius(
+    r: np.ndarray, density: np.ndarray, tail: np.ndarray, gammadot: np.ndarray, n: float = 1.0
+) -> np.ndarray:
+    """Outer yield radius beyond which a column dissipates at most ``tail`` (per column).
+
+    ``density`` is the dissipation of (A6) gathered onto the nodes (shape (len(r),
+    n_theta)); on column j the last yielded node is the outermost one from which the
+    outward sum of ``density`` still exceeds ``tail[j]``, and r_y lies between it and the
+    next node (extrapolating ``gammadot``^n). A sum moves with the solution continuously, so
+    a node that flips with the last bits of an iterate moves r_y only if it carries a
+    share of ``tail``. NaN where the last node is yielded, ``r[0]`` where none is.
+    """
+    outward = np.cumsum(np.asarray(density)[::-1], axis=0)[::-1]
+    above = outward > np.asarray(tail)[None, :]
+    return _radius_past(np.asarray(r, dtype=float), np.asarray(gammadot), n, _last(above))
+
+
+def _last(mask: np.ndarray) -> np.ndarray:
+    """Index of the last True row of each column of ``mask`` (-1 where there is none)."""
+    return np.where(mask.any(axis=0), mask.shape[0] - 1 - np.argmax(mask[::-1], axis=0), -1)
+
+
+def _radius_past(r: np.ndarray, gammadot: np.ndarray, n: float, last: np.ndarray) -> np.ndarray:
+    """r_y on each column past its last yielded node ``last`` (-1: none)."""
+    out = np.full(len(last), np.nan)
     for j, i in enumerate(last):
         if i < 0:
             out[j] = r[0]
-        elif i < n_r - 1:
+        elif i < len(r) - 1:
             out[j] = _zero_crossing(r, gammadot[:, j] ** n, i)
     return out
 
@@ -71,5 +95,5 @@ def inner_plug_mask(r: np.ndarray, theta: np.ndarray, gammadot: np.ndarray, n: f
     return plug_mask(gammadot) & inside
 
 
-__all__ = ["THETA_TABLE", "inner_plug_mask", "outer_yield_radius", "plug_mask", "resample",
-           "yield_radius_on_table"]
+__all__ = ["THETA_TABLE", "dissipation_yield_radius", "inner_plug_mask", "outer_yield_radius",
+           "plug_mask", "resample", "yield_radius_on_table"]
