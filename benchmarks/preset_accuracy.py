@@ -22,33 +22,30 @@ results/benchmarks/preset_accuracy.json::
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import time
-from pathlib import Path
 
 import numpy as np
-import yaml
 from _output import write_result
+from _sample import PointLog, snap, table_grid
 
 from vpswim.cylinder import conic, solve_cylinder
-from vpswim.workflow.config import check_config
-from vpswim.workflow.grids import delta_values
 
 DELTA_TARGETS = (math.pi / 2, 0.2, None, 1.15e-5)  # None: the window's centre
 
 
-def sample(config: dict, log2_bi: list[int], ns: list[float]) -> list[tuple[float, float, float]]:
+def sample(deltas: list[float], log2_bi: list[int], ns: list[float]
+           ) -> list[tuple[float, float, float]]:
     """(n, Bi, delta) points: each n, each Bi = 2^k, four deltas snapped to the grid."""
-    grid = np.array([d for d in delta_values(config["grid"]["delta"]) if d > 0.0])
+    grid = np.array([d for d in deltas if d > 0.0])
     out = []
     for n in ns:
         for k in log2_bi:
             Bi = 2.0**k
             targets = [min(Bi ** (-2.0 / (n + 1.0)), 0.04) if d is None else d
                        for d in DELTA_TARGETS]
-            deltas = {float(grid[np.argmin(abs(np.log(grid / d)))]) for d in targets}
-            out += [(float(n), Bi, d) for d in sorted(deltas)]
+            snapped = {snap(grid, d) for d in targets}
+            out += [(float(n), Bi, d) for d in sorted(snapped)]
     return out
 
 
@@ -83,29 +80,21 @@ def main(argv: list[str] | None = None) -> int:
     for item in filter(None, args.extra.split(",")):
         name, k = item.split("=")
         conic.PRESETS[name] = {**conic.PRESETS["default"], "nr": int(k), "ntheta": int(k)}
-    with open(args.config) as fh:
-        config = check_config(yaml.safe_load(fh))
+    _, grid_n, _, deltas = table_grid(args.config)
     resolutions = args.resolutions.split(",")
     ref = resolutions[-1]
-    out = Path(args.points)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    done = {}
-    if out.is_file():
-        for line in out.read_text().splitlines():
-            rec = json.loads(line)
-            done[(rec["n"], rec["Bi"], rec["delta"])] = rec
+    log = PointLog(args.points)
     print(f"{'n':>4} {'Bi':>9} {'delta':>9} | "
           + " ".join(f"{r + ' Fx/Fz %':>15}" for r in resolutions[:-1]) + " | ref_est %  cpu s")
     records = []
-    ns = [float(v) for v in args.n.split(",")] if args.n else config["grid"]["n"]
-    for n, Bi, delta in sample(config, [int(k) for k in args.log2_bi.split(",")], ns):
-        rec = done.get((n, Bi, delta), {"n": n, "Bi": Bi, "delta": delta})
+    ns = [float(v) for v in args.n.split(",")] if args.n else grid_n
+    for n, Bi, delta in sample(deltas, [int(k) for k in args.log2_bi.split(",")], ns):
+        rec = log.get((n, Bi, delta)) or {"n": n, "Bi": Bi, "delta": delta}
         missing = [r for r in resolutions if r not in rec]
         for r in missing:
             rec[r] = solve(n, Bi, delta, r)
         if missing:
-            with out.open("a") as fh:
-                fh.write(json.dumps(rec) + "\n")
+            log.append(rec)
         records.append(rec)
         errs = [errors(rec, r, ref) for r in resolutions[:-1]]
         flag = "" if all(rec[r]["converged"] for r in resolutions) else "  UNCERTIFIED"
