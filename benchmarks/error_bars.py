@@ -1,0 +1,376 @@
+"""Do the force table's error bars bound the actual error? A stratified sample against a
+reference two refinements finer.
+
+Usage::
+
+    python benchmarks/error_bars.py [--table results/table.nc] [--jobs 2] [--per-regime 10]
+                                    [--ref-cells 160] [--alg2] [--limit K]
+
+The sample (seed ``--seed``) is drawn from the table grid of ``--config``, delta > 0 (at
+delta = 0, Fx = 0 by symmetry), stratified by regime, with the n values taken in turn so
+that every n appears in every regime where the grid has points (``--per-regime`` each):
+
+- ``deep``: delta < delta_c = ``linear_window.overlap_angle(n, Bi)``, the linear response
+  (App. A.2) and its own bars, at any Bi;
+- ``low-Bi`` (Bi <= 1) and ``moderate`` (1 < Bi < 64), every other delta;
+- for Bi >= 64, with s = alpha_n Bi^(2/(n+1)) delta (2.10): ``window`` (s < 1,
+  delta < 0.3), ``edge`` (1 <= s <= 30), ``past-edge`` (s > 30, delta < 0.3), ``plastic``
+  (0.3 <= delta < 1.3) and ``near-pi/2`` (delta >= 1.3).
+
+Per point the ``default`` value F and its bars (Fx_error, Fz_error) are read from
+``--table`` (the published table, by exact coordinates) or else solved with
+``conic.solve``. The reference is the Richardson extrapolation (``conic.richardson``) of
+three plain grids with ``--ref-cells`` = K, K/2, K/4 azimuthal cells on the default
+solution's outer radius R and radial mapping, with its Clarabel tolerances; the radial
+cells are K/40 times the default's finest (so twice K where the default doubles them past
+the window's edge, ``conic.EDGE_BAND``), so K = 160 is two refinements finer than the
+default's 40, 20, 10 in both directions. Where the finest reference grid's energy gap
+exceeds ``conic.GAP_TOL`` the three are re-solved ten times tighter with refinement, as
+``conic.solve`` does. In the deep window the reference is the full solve on the R of a
+plain 40 x 40 solve; where sigma = |Fx sin delta| / D < ``--sigma-min`` (1e-6) the
+interior-point iterate's Fx is not trustworthy and the point is skipped (counted as such).
+
+It prints per point the regime, n, Bi, delta, s, F and its bar, the reference and its own
+Richardson estimate, the actual error |F - F_ref|, the effectivity actual / bar for Fx and
+Fz, whether the bar holds (actual <= bar, both components) and whether it holds counting
+the reference's estimate (actual <= bar + ref_est); then per regime and overall the share
+of points whose bars hold (the goal is 95 %), the median and largest effectivity, and the
+share meeting the accuracy goal (each component within 0.3 % of |F|, and within 1 % of
+itself where it is at least 5 % of |F|); a reference whose grids did not all solve, inside
+R and within ``conic.GAP_TOL``, is flagged and counted. With ``--alg2``, ALG2 (``method="alg2"``,
+``default``) is solved at up to 8 points of Bi <= 64 and compared with the conic value
+within the two solvers' combined bars (where ALG2 converges).
+
+Finished points are appended to ``--points`` (JSON lines) and not solved again, so an
+interrupted run resumes; ``--jobs`` solves points in parallel processes. The summary
+and the points go to results/benchmarks/error_bars.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import multiprocessing
+import time
+
+import numpy as np
+from _output import write_result
+from _sample import PointLog, table_grid
+
+from vpswim.asymptotics.cylinder import window_coordinate
+from vpswim.cylinder import conic, linear_window, solve_cylinder
+from vpswim.cylinder.conic_program import SOLVED
+from vpswim.io import read_netcdf
+from vpswim.table.schema import validate_table
+
+REGIMES = ("low-Bi", "moderate", "plastic", "near-pi/2", "window", "edge", "past-edge", "deep")
+#: Bi from which the plastic regimes (and the window's edge) are told apart.
+BI_PLASTIC = 64.0
+#: The accuracy goal: |dF_c| <= ABS_GOAL |F|, and <= REL_GOAL |F_c| where |F_c| >= BIG |F|.
+ABS_GOAL, REL_GOAL, BIG = 3e-3, 1e-2, 5e-2
+#: Largest number of points solved with ALG2 (--alg2), and their largest Bi.
+ALG2_POINTS, ALG2_BI_MAX = 8, 64.0
+#: The plain grid whose R serves the deep window's reference.
+DEEP_CELLS = 40
+
+
+def regime(n: float, Bi: float, delta: float) -> str | None:
+    """The stratum of a table point (module docstring), None at delta = 0."""
+    if delta <= 0.0:
+        return None
+    if delta < linear_window.overlap_angle(n, Bi):
+        return "deep"
+    if Bi <= 1.0:
+        return "low-Bi"
+    if Bi < BI_PLASTIC:
+        return "moderate"
+    s = float(window_coordinate(delta, n, Bi))
+    if s < 1.0 and delta < 0.3:
+        return "window"
+    if 1.0 <= s <= 30.0:
+        return "edge"
+    if delta < 0.3:
+        return "past-edge"
+    return "plastic" if delta < 1.3 else "near-pi/2"
+
+
+def sample(ns: list[float], bis: list[float], deltas: list[float], per_regime: int,
+           seed: int) -> list[tuple[str, float, float, float]]:
+    """(regime, n, Bi, delta): per regime ``per_regime`` random points, n taken in turn."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for name in REGIMES:
+        pools = [[(n, Bi, d) for Bi in bis for d in deltas if regime(n, Bi, d) == name]
+                 for n in ns]
+        pools = [[pool[i] for i in rng.permutation(len(pool))] for pool in pools if pool]
+        picked: list[tuple[float, float, float]] = []
+        while pools and len(picked) < per_regime:
+            for pool in pools:
+                if pool and len(picked) < per_regime:
+                    picked.append(pool.pop())
+            pools = [pool for pool in pools if pool]
+        out += [(name, *p) for p in sorted(picked)]
+    return out
+
+
+def motion(delta: float) -> tuple[float, float]:
+    """U = (sin delta, cos delta), exact at pi/2 (as ``conic.solve``)."""
+    return (1.0, 0.0) if delta == 0.5 * math.pi else (math.sin(delta), math.cos(delta))
+
+
+def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> dict:
+    """Richardson over plain grids of ``cells``, /2, /4 azimuthal cells on the R of
+    ``mapping`` (a solution's ``grid``), radial cells ``cells / ntheta`` times its own."""
+    U, R = motion(delta), mapping["R"]
+    tol, gap, refine = mapping["clarabel_tol"]
+    nr = mapping["nr"] * cells // mapping["ntheta"]
+    spec = conic._spec(cells)
+    t0 = time.process_time()
+    while True:
+        levels = [conic._run(n, Bi, U, R, {**spec, "nr": nr // k, "ntheta": cells // k},
+                             (tol, gap, refine)) for k in (1, 2, 4)]
+        fine = levels[0]
+        energy_gap = abs(fine.D + float(np.dot(fine.res.F, U))) / fine.D
+        if energy_gap <= conic.GAP_TOL or tol <= conic.MIN_TOL:
+            break
+        tol, refine = tol / 10.0, True
+    (Fx, px, ex), (Fz, pz, ez) = (conic.richardson(np.array([lv.res.F[c] for lv in levels]))
+                                  for c in (0, 1))
+    return {"Fx": Fx, "Fz": Fz, "Fx_est": ex, "Fz_est": ez,
+            "orders": [None if math.isinf(p) else p for p in (px, pz)],
+            "levels": [[lv.disc.r.size - 1, lv.disc.theta.size - 1, float(lv.res.F[0]),
+                        float(lv.res.F[1])] for lv in levels],
+            "R": R, "energy_gap": energy_gap, "status": [lv.res.status for lv in levels],
+            "tol": tol, "inside": fine.inside, "cpu": time.process_time() - t0}
+
+
+def value(sol) -> dict:
+    return {"Fx": sol.Fx, "Fz": sol.Fz, "Fx_error": sol.Fx_error, "Fz_error": sol.Fz_error,
+            "D": sol.D, "converged": bool(sol.converged)}
+
+
+def solve_point(task: tuple) -> dict:
+    """One sample point: the default value (table or solve), the reference, optionally ALG2.
+
+    The reference and ALG2 solve of ``prior`` (a logged record of the point) are kept
+    where it has them at the same reference cells."""
+    name, n, Bi, delta, tabulated, cells, sigma_min, alg2, prior = task
+    if prior is not None:
+        rec = {**prior, "default": tabulated or prior["solved"]}
+    else:
+        rec = {"regime": name, "n": n, "Bi": Bi, "delta": delta,
+               "s": float(window_coordinate(delta, n, Bi))}
+        t0 = time.process_time()
+        sol = conic.solve(n, Bi, delta)
+        rec["solved"] = value(sol)
+        rec["default_cpu"] = time.process_time() - t0
+        rec["default"] = tabulated or rec["solved"]
+        F = rec["default"]
+        rec["sigma"] = abs(F["Fx"] * math.sin(delta)) / F["D"]
+        if name == "deep" and rec["sigma"] < sigma_min:
+            rec["reference"] = None
+        else:
+            mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS) if name == "deep" else sol
+            rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
+    if alg2 and "alg2" not in rec:
+        t0 = time.process_time()
+        other = solve_cylinder(n, Bi, delta, method="alg2")
+        rec["alg2"] = {**value(other), "cpu": time.process_time() - t0}
+    return rec
+
+
+def certified(ref: dict) -> bool:
+    """Whether every reference grid solved, inside R, within ``conic.GAP_TOL``."""
+    return (all(st in SOLVED for st in ref["status"]) and ref["inside"]
+            and ref["energy_gap"] <= conic.GAP_TOL)
+
+
+def assess(rec: dict) -> dict | None:
+    """Per component the actual error, effectivity and verdicts (None: no reference)."""
+    ref = rec["reference"]
+    if ref is None:
+        return None
+    F = rec["default"]
+    size = math.hypot(ref["Fx"], ref["Fz"])
+    out = {}
+    for c in ("Fx", "Fz"):
+        actual, bar, est = abs(F[c] - ref[c]), F[f"{c}_error"], ref[f"{c}_est"]
+        goal = actual <= ABS_GOAL * size and (abs(ref[c]) < BIG * size
+                                              or actual <= REL_GOAL * abs(ref[c]))
+        out[c] = {"actual": actual, "bar": bar, "effectivity": actual / bar if bar > 0 else
+                  (0.0 if actual == 0 else math.inf),
+                  "holds": bool(actual <= bar), "holds_with_ref": bool(actual <= bar + est),
+                  "goal": bool(goal)}
+    out["holds"] = out["Fx"]["holds"] and out["Fz"]["holds"]
+    out["holds_with_ref"] = out["Fx"]["holds_with_ref"] and out["Fz"]["holds_with_ref"]
+    out["goal"] = out["Fx"]["goal"] and out["Fz"]["goal"]
+    out["certified"] = certified(ref)
+    if rec.get("alg2"):
+        a = rec["alg2"]
+        out["alg2_within"] = bool(a["converged"]) and all(
+            abs(a[c] - F[c]) <= F[f"{c}_error"] + np.nan_to_num(a[f"{c}_error"])
+            for c in ("Fx", "Fz"))
+    return out
+
+
+def line(rec: dict) -> str:
+    """The printed row of a point."""
+    F, ref, a = rec["default"], rec["reference"], assess(rec)
+    head = (f"{rec['regime']:>9} {rec['n']:4g} {rec['Bi']:9.4g} {rec['delta']:9.3g} "
+            f"{rec['s']:9.3g}")
+    if a is None:
+        return head + f"  skipped: sigma = {rec['sigma']:.1e}"
+    cols = []
+    for c in ("Fx", "Fz"):
+        m = a[c]
+        cols.append(f"{F[c]:12.6g} {m['bar']:8.2e} {ref[c]:12.6g} {ref[c + '_est']:8.2e} "
+                    f"{m['actual']:8.2e} {m['effectivity']:6.2f}")
+    return (head + " | " + " | ".join(cols) + f" | {'yes' if a['holds'] else 'NO':>4}"
+            f" {'yes' if a['holds_with_ref'] else 'NO':>4} {'yes' if a['goal'] else 'no':>4}"
+            f" {ref['cpu']:6.0f}" + ("" if a["certified"] else "  REFERENCE UNCERTIFIED"))
+
+
+HEADER = (f"{'regime':>9} {'n':>4} {'Bi':>9} {'delta':>9} {'s':>9} | "
+          + " | ".join(f"{c:>12} {'bar':>8} {'ref ' + c:>12} {'ref_est':>8} {'actual':>8} "
+                       f"{'eff':>6}" for c in ("Fx", "Fz"))
+          + " | hold +ref goal ref_cpu")
+
+
+def summarise(records: list[dict]) -> dict:
+    """Share holding, effectivities and share meeting the goal, per regime and overall."""
+    out = {}
+    for name in (*REGIMES, "all"):
+        recs = [r for r in records if name in ("all", r["regime"])]
+        if not recs:
+            continue
+        rated = [(r, assess(r)) for r in recs if r["reference"] is not None]
+        eff = np.array([[a[c]["effectivity"] for c in ("Fx", "Fz")] for _, a in rated])
+        row = {"points": len(recs), "skipped": len(recs) - len(rated)}
+        if rated:
+            row.update({
+                "holds": float(np.mean([a["holds"] for _, a in rated])),
+                "holds_with_ref": float(np.mean([a["holds_with_ref"] for _, a in rated])),
+                "goal": float(np.mean([a["goal"] for _, a in rated])),
+                "uncertified_references": sum(not a["certified"] for _, a in rated),
+                "effectivity_median": np.median(eff, axis=0).tolist(),
+                "effectivity_max": eff.max(axis=0).tolist(),
+                "ref_cpu_median": float(np.median([r["reference"]["cpu"] for r, _ in rated])),
+                "ref_cpu_max": float(max(r["reference"]["cpu"] for r, _ in rated))})
+        alg2 = [a["alg2_within"] for _, a in rated if "alg2_within" in a]
+        if alg2:
+            row["alg2_within"] = f"{sum(alg2)}/{len(alg2)}"
+        out[name] = row
+    return out
+
+
+def read_table(path: str, keys: list[tuple[float, float, float]]) -> dict:
+    """The tabulated default value of each key (exact coordinates), as :func:`value`."""
+    ds = read_netcdf(path)
+    validate_table(ds)
+    out = {}
+    for key in keys:
+        idx = [np.flatnonzero(np.isclose(ds[c].values, x, rtol=1e-12, atol=0.0))
+               for c, x in zip(("n", "Bi", "delta"), key, strict=True)]
+        if any(i.size != 1 for i in idx):
+            raise SystemExit(f"--table {path}: no point (n, Bi, delta) = {key}")
+        at = {c: int(i[0]) for c, i in zip(("n", "Bi", "delta"), idx, strict=True)}
+        p = ds.isel(at)
+        out[key] = {**{c: float(p[c]) for c in ("Fx", "Fz", "Fx_error", "Fz_error", "D")},
+                    "converged": bool(p["converged"])}
+        if not all(math.isfinite(out[key][c]) for c in ("Fx_error", "Fz_error")):
+            raise SystemExit(f"--table {path}: no error bars at (n, Bi, delta) = {key} "
+                             "(a table of the conic default or paper preset has them)")
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--config", default="config.yaml")
+    p.add_argument("--table", default="", help="the table to check (default: solve each point)")
+    p.add_argument("--per-regime", type=int, default=10)
+    p.add_argument("--seed", type=int, default=2022)
+    p.add_argument("--ref-cells", type=int, default=160,
+                   help="azimuthal cells of the finest reference grid (a multiple of 40)")
+    p.add_argument("--sigma-min", type=float, default=1e-6)
+    p.add_argument("--alg2", action="store_true", help="also solve up to 8 points with ALG2")
+    p.add_argument("--jobs", type=int, default=1)
+    p.add_argument("--regimes", type=lambda text: text.split(","), default=[],
+                   help=f"comma-separated subset of {','.join(REGIMES)}")
+    p.add_argument("--limit", type=int, default=0,
+                   help="only K points, taken from the regimes in turn")
+    p.add_argument("--points", default="results/benchmarks/error_bars.points.jsonl")
+    args = p.parse_args(argv)
+    if unknown := set(args.regimes) - set(REGIMES):
+        p.error(f"--regimes: unknown {', '.join(sorted(unknown))}; allowed {', '.join(REGIMES)}")
+    if args.ref_cells < 40 or args.ref_cells % 40:
+        p.error(f"--ref-cells must be a positive multiple of 40; got {args.ref_cells}")
+    _, ns, bis, deltas = table_grid(args.config)
+    points = sample(ns, bis, deltas, args.per_regime, args.seed)
+    if args.regimes:
+        points = [pt for pt in points if pt[0] in args.regimes]
+    if args.limit:
+        rank = {pt: (sum(q[0] == pt[0] for q in points[:i]), REGIMES.index(pt[0]))
+                for i, pt in enumerate(points)}
+        points = sorted(sorted(points, key=rank.get)[: args.limit], key=points.index)
+    table = read_table(args.table, [pt[1:] for pt in points]) if args.table else {}
+    alg2 = {pt for pt in points if pt[2] <= ALG2_BI_MAX and pt[0] != "deep"}
+    alg2 = set(sorted(alg2, key=lambda pt: (pt[2], pt[3]))[:: max(1, len(alg2) // ALG2_POINTS)]
+               [:ALG2_POINTS]) if args.alg2 else set()
+    log = PointLog(args.points)
+    tasks, ready = [], []
+    for pt in points:
+        prior = log.get(pt[1:])
+        if prior is not None and not _same_reference(prior, args):
+            prior = None
+        if prior is not None and ("alg2" in prior or pt not in alg2):
+            ready.append({**prior, "default": table.get(pt[1:]) or prior["solved"]})
+        else:
+            tasks.append((*pt, table.get(pt[1:]), args.ref_cells, args.sigma_min, pt in alg2,
+                          prior))
+    print(f"{len(points)} points ({len(ready)} done before), reference "
+          f"{args.ref_cells}/{args.ref_cells // 2}/{args.ref_cells // 4} cells, "
+          f"values from {args.table or 'conic.solve (default)'}")
+    print(HEADER)
+    for rec in ready:
+        print(line(rec), flush=True)
+    with multiprocessing.Pool(args.jobs) as pool:
+        for i, rec in enumerate(pool.imap_unordered(solve_point, tasks), 1):
+            log.append(rec)
+            ready.append(rec)
+            print(line(rec) + f"  [{i}/{len(tasks)}]", flush=True)
+    order = {pt[1:]: i for i, pt in enumerate(points)}
+    records = sorted(ready, key=lambda rec: order[(rec["n"], rec["Bi"], rec["delta"])])
+    summary = summarise(records)
+    print(f"\n{'regime':>9} {'points':>6} {'hold':>5} {'+ref':>5} {'goal':>5} "
+          f"{'eff median Fx/Fz':>17} {'eff max Fx/Fz':>15} {'ref cpu s':>9}")
+    for name, row in summary.items():
+        if "holds" not in row:
+            print(f"{name:>9} {row['points']:6d}  all skipped")
+            continue
+        med, big = row["effectivity_median"], row["effectivity_max"]
+        print(f"{name:>9} {row['points']:6d} {row['holds']:5.0%} {row['holds_with_ref']:5.0%} "
+              f"{row['goal']:5.0%} {med[0]:8.2f}/{med[1]:<8.2f} {big[0]:7.2f}/{big[1]:<7.2f} "
+              f"{row['ref_cpu_median']:9.0f}"
+              + (f"  skipped {row['skipped']}" if row["skipped"] else "")
+              + (f"  uncertified references {row['uncertified_references']}"
+                 if row["uncertified_references"] else "")
+              + (f"  alg2 within bars {row['alg2_within']}" if "alg2_within" in row else ""))
+    print(f"goal: bars hold at >= 95 % of the points; accuracy {ABS_GOAL:.1%} of |F| "
+          f"({REL_GOAL:.0%} of a component >= {BIG:.0%} of |F|)")
+    write_result(__file__, {"table": args.table or None, "ref_cells": args.ref_cells,
+                            "seed": args.seed, "per_regime": args.per_regime,
+                            "sigma_min": args.sigma_min, "summary": summary,
+                            "points": records})
+    return 0
+
+
+def _same_reference(rec: dict, args: argparse.Namespace) -> bool:
+    """Whether a logged record's reference (or its skip) answers this run."""
+    ref = rec["reference"]
+    if ref is None:
+        return rec["sigma"] < args.sigma_min
+    return ref["levels"][0][1] == args.ref_cells
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
