@@ -29,6 +29,14 @@ exceeds ``conic.GAP_TOL`` the three are re-solved ten times tighter with refinem
 ``conic.solve`` does. In the deep window the reference is the full solve on the R of a
 plain 40 x 40 solve; where sigma = |Fx sin delta| / D < ``--sigma-min`` (1e-6) the
 interior-point iterate's Fx is not trustworthy and the point is skipped (counted as such).
+As sigma is at most about delta^2 there, the deep window is sampled at delta^2 >=
+``--sigma-min`` only (its low-Bi rows, where delta_c = 0.02): smaller delta, and the deep
+window at large Bi, cannot be checked by a full solve (``benchmarks/linear_window.py``
+checks the linear response's bar there against its own order).
+
+The reference costs 1-4 CPU-minutes a point (measured at n = 1, Bi = 1024: 0.8 at
+delta = 3 pi / 8, 1.6 at s = 14, 3.6 at s = 6 where the radial cells are doubled; n = 1/2,
+Bi = 1024, s = 3.4: 2.9), so ``--ref-cells 120`` (120/60/30) is not needed.
 
 It prints per point the regime, n, Bi, delta, s, F and its bar, the reference and its own
 Richardson estimate, the actual error |F - F_ref|, the effectivity actual / bar for Fx and
@@ -39,7 +47,9 @@ share meeting the accuracy goal (each component within 0.3 % of |F|, and within 
 itself where it is at least 5 % of |F|); a reference whose grids did not all solve, inside
 R and within ``conic.GAP_TOL``, is flagged and counted. With ``--alg2``, ALG2 (``method="alg2"``,
 ``default``) is solved at up to 8 points of Bi <= 64 and compared with the conic value
-within the two solvers' combined bars (where ALG2 converges).
+within the two solvers' combined bars (ALG2 gives none, NaN, which counts as 0; a point
+where ALG2 does not converge counts as outside). With ``--table``, a point whose tabulated
+value differs from this code's ``default`` solve by more than 1e-6 |F| is flagged.
 
 Finished points are appended to ``--points`` (JSON lines) and not solved again, so an
 interrupted run resumes; ``--jobs`` solves points in parallel processes. The summary
@@ -95,13 +105,14 @@ def regime(n: float, Bi: float, delta: float) -> str | None:
 
 
 def sample(ns: list[float], bis: list[float], deltas: list[float], per_regime: int,
-           seed: int) -> list[tuple[str, float, float, float]]:
-    """(regime, n, Bi, delta): per regime ``per_regime`` random points, n taken in turn."""
+           seed: int, sigma_min: float) -> list[tuple[str, float, float, float]]:
+    """(regime, n, Bi, delta): per regime ``per_regime`` random points, n taken in turn;
+    deep-window points only where delta^2 >= ``sigma_min`` (sigma ~ delta^2 or less)."""
     rng = np.random.default_rng(seed)
     out = []
     for name in REGIMES:
-        pools = [[(n, Bi, d) for Bi in bis for d in deltas if regime(n, Bi, d) == name]
-                 for n in ns]
+        pools = [[(n, Bi, d) for Bi in bis for d in deltas if regime(n, Bi, d) == name
+                  and (name != "deep" or d * d >= sigma_min)] for n in ns]
         pools = [[pool[i] for i in rng.permutation(len(pool))] for pool in pools if pool]
         picked: list[tuple[float, float, float]] = []
         while pools and len(picked) < per_regime:
@@ -227,7 +238,10 @@ def line(rec: dict) -> str:
                     f"{m['actual']:8.2e} {m['effectivity']:6.2f}")
     return (head + " | " + " | ".join(cols) + f" | {'yes' if a['holds'] else 'NO':>4}"
             f" {'yes' if a['holds_with_ref'] else 'NO':>4} {'yes' if a['goal'] else 'no':>4}"
-            f" {ref['cpu']:6.0f}" + ("" if a["certified"] else "  REFERENCE UNCERTIFIED"))
+            f" {ref['cpu']:6.0f}" + ("" if a["certified"] else "  REFERENCE UNCERTIFIED")
+            + ("  TABLE DIFFERS FROM THE SOLVE" if _moved(rec) else "")
+            + (f"  alg2 {rec['alg2']['Fx']:.6g}, {rec['alg2']['Fz']:.6g}: "
+               f"{'within' if a['alg2_within'] else 'OUTSIDE'} the bars" if "alg2" in rec else ""))
 
 
 HEADER = (f"{'regime':>9} {'n':>4} {'Bi':>9} {'delta':>9} {'s':>9} | "
@@ -305,7 +319,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.ref_cells < 40 or args.ref_cells % 40:
         p.error(f"--ref-cells must be a positive multiple of 40; got {args.ref_cells}")
     _, ns, bis, deltas = table_grid(args.config)
-    points = sample(ns, bis, deltas, args.per_regime, args.seed)
+    points = sample(ns, bis, deltas, args.per_regime, args.seed, args.sigma_min)
     if args.regimes:
         points = [pt for pt in points if pt[0] in args.regimes]
     if args.limit:
@@ -362,6 +376,12 @@ def main(argv: list[str] | None = None) -> int:
                             "sigma_min": args.sigma_min, "summary": summary,
                             "points": records})
     return 0
+
+
+def _moved(rec: dict) -> bool:
+    """Whether the tabulated value differs from this code's default solve (by 1e-6 |F|)."""
+    F, G = rec["default"], rec["solved"]
+    return max(abs(F[c] - G[c]) for c in ("Fx", "Fz")) > 1e-6 * math.hypot(G["Fx"], G["Fz"])
 
 
 def _same_reference(rec: dict, args: argparse.Namespace) -> bool:
