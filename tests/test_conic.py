@@ -448,6 +448,19 @@ def test_window_edge_band_refines_the_radial_grid() -> None:
     assert np.all(sol.r_yield < sol.grid["R"])
 
 
+def test_outer_yield_radius_survives_the_solves_last_bits() -> None:
+    """The case of the weak outer zone above, on 40 radial cells and the probe's R = 2.637: at
+    Clarabel's tolerance 1e-8 and 1e-7 (a stand-in for another machine's floating point) the
+    pointwise rule put max r_y at 1.92 and 1.11, half of R - 1 apart; the dissipation beyond
+    r_y moves with the iterate continuously, and so does r_y."""
+    n, Bi, delta, R = 1.0, 724.0773439350247, 6.717628731734538e-4, 2.637
+    U = (math.sin(delta), math.cos(delta))
+    r_y = [float(np.nanmax(conic._run(n, Bi, U, R, conic._spec(40), (tol, None, None)).r_y))
+           for tol in (1e-8, 1e-7)]
+    assert all(1.0 < r < R for r in r_y)
+    assert abs(r_y[0] - r_y[1]) < 0.1 * (R - 1.0)
+
+
 def test_window_edge_band_leaves_shear_thinning_grids_alone() -> None:
     """At n = 1/2 the band rule is off (the finer radial grids change mechanism there):
     n = 1/2, Bi = 362, delta = 1.32e-4 (s = 4.4) keeps the preset's radial cells."""
