@@ -325,7 +325,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.limit:
         rank = {pt: (sum(q[0] == pt[0] for q in points[:i]), REGIMES.index(pt[0]))
                 for i, pt in enumerate(points)}
-        points = sorted(sorted(points, key=rank.get)[: args.limit], key=points.index)
+        points = sorted(points, key=rank.get)[: args.limit]  # in turn: a cut run stays stratified
     table = read_table(args.table, [pt[1:] for pt in points]) if args.table else {}
     alg2 = {pt for pt in points if pt[2] <= ALG2_BI_MAX and pt[0] != "deep"}
     alg2 = set(sorted(alg2, key=lambda pt: (pt[2], pt[3]))[:: max(1, len(alg2) // ALG2_POINTS)]
