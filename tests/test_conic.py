@@ -281,16 +281,15 @@ def test_window_law_trend(n: float) -> None:
 
 
 def test_powerlaw_axial_limit() -> None:
-    """n < 1, delta = 0: Fz -> -2 pi (1/n - 1)^n as Bi -> 0 (2.8). At Bi = 1e-3 the plug
-    radius is 1007 and R ends where the flow beyond dissipates conic.TAIL_SHARE of D: the
-    default preset's F_z is then within that share of the exact axial force (A7)-(A8)."""
+    """n < 1, delta = 0: Fz -> -2 pi (1/n - 1)^n as Bi -> 0 (2.8). At Bi = 1e-3 (plug
+    radius 1007) the default preset's F_z is within conic.TAIL_SHARE, the share of the power
+    R may leave out, of the exact axial force (A7)-(A8)."""
     limit = float(powerlaw_axial_force(0.5))
     sols = [_solve(0.5, Bi, 0.0) for Bi in (1e-1, 1e-2, 1e-3)]
     errors = [abs(s.Fz / limit - 1.0) for s in sols]
     assert errors[0] > errors[1] > errors[2]
     assert errors[2] < 0.03
     default = _solve(0.5, 1e-3, 0.0, resolution="default")
-    assert default.grid["R"] < axial.plug_radius(0.5, 1e-3)
     assert default.Fz == pytest.approx(axial.axial_solution(0.5, 1e-3).Fz, rel=conic.TAIL_SHARE)
 
 
@@ -410,10 +409,11 @@ def test_yield_surface_past_the_last_node_counts_as_reaching_R() -> None:
     """r_y is clipped to R where the yield surface extrapolates past the last node: that
     zone reaches R (NaN: the last node itself is yielded), and only r_y < R is inside."""
     disc = SimpleNamespace(r=np.array([1.0, 2.0, 3.0]))
-    level = conic._Level(disc=disc, res=None, r_y=np.array([2.5, 2.9]), D=1.0)
-    assert level.inside
+    inside = np.array([2.5, 2.9])
+    assert conic._Level(disc=disc, res=None, r_y=inside, drawn=inside, D=1.0).inside
     for r_y in ([2.5, 3.0], [2.5, np.nan]):
-        assert not conic._Level(disc=disc, res=None, r_y=np.array(r_y), D=1.0).inside
+        assert not conic._Level(disc=disc, res=None, r_y=np.array(r_y), drawn=inside, D=1.0).inside
+        assert not conic._Level(disc=disc, res=None, r_y=inside, drawn=np.array(r_y), D=1.0).inside
 
 
 def test_far_yield_surface_stays_inside_the_domain() -> None:

@@ -199,28 +199,34 @@ def _outer_yield(disc: Discretisation, res: ConicResult, n: float, Bi: float,
         _nodal(disc, res.gammadot), n)
 
 
-def _drawn_gammadot(disc: Discretisation, res: ConicResult, Bi: float,
-                    r_y: np.ndarray) -> np.ndarray:
-    """Nodal gdot for the fields: that of :func:`_yielded` points, and zero beyond r_y."""
-    nodal = np.maximum(_nodal(disc, np.where(_yielded(res, Bi), res.gammadot, 0.0)), 0.0)
-    nodal[disc.r[:, None] > np.where(np.isnan(r_y), np.inf, r_y)[None, :]] = 0.0
-    return nodal
+def _drawn(disc: Discretisation, res: ConicResult, n: float, Bi: float
+           ) -> tuple[np.ndarray, np.ndarray]:
+    """The drawn yield surface: nodal gdot of the :func:`_yielded` points, and the outer
+    yield radius past the outermost of them on each ray (:func:`_outer_yield` can lie well
+    inside it where the outer zone dissipates next to nothing, as for n < 1 at small Bi).
+    A point's test can flip with the iterate's last bits where a weak zone's stress sits at
+    Bi, so this radius, unlike :func:`_outer_yield`'s, may differ between machines there."""
+    gd = np.maximum(_nodal(disc, np.where(_yielded(res, Bi), res.gammadot, 0.0)), 0.0)
+    return gd, yield_surface.outer_yield_radius(disc.r, gd, n)
 
 
 @dataclass
 class _Level:
-    """One discrete solve: grid, raw result, outer yield radius and dissipation."""
+    """One discrete solve: grid, raw result, outer yield radius (:func:`_outer_yield`, which
+    sets R), the drawn one (:func:`_drawn`) and the dissipation."""
 
     disc: Discretisation
     res: ConicResult
     r_y: np.ndarray
+    drawn: np.ndarray
     D: float
 
     @property
     def inside(self) -> bool:
-        """The yielded zone ends short of R: r_y < R on every ray (r_y is NaN where the
-        last node is yielded and R where the yield surface extrapolates past it)."""
-        return bool(np.all(self.r_y < self.disc.r[-1]))
+        """Both yield radii end short of R on every ray (each is NaN where the last node is
+        yielded and R where the yield surface extrapolates past it)."""
+        R = self.disc.r[-1]
+        return bool(np.all(self.r_y < R) and np.all(self.drawn < R))
 
 
 def dissipation(disc: Discretisation, res: ConicResult, n: float, Bi: float) -> float:
@@ -233,7 +239,8 @@ def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
     disc = discretise(n, Bi, R, spec, U)
     res = solve_program(disc, n, Bi, U, *tols)
     log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
-    return _Level(disc, res, _outer_yield(disc, res, n, Bi, U), dissipation(disc, res, n, Bi))
+    return _Level(disc, res, _outer_yield(disc, res, n, Bi, U), _drawn(disc, res, n, Bi)[1],
+                  dissipation(disc, res, n, Bi))
 
 
 def _inside(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
@@ -346,7 +353,9 @@ def solve(
         R, Fx, D = _outer_radius(probe.r_y), float(probe.res.F[0]), probe.D
     tols = (tol, _gap_tol(U, Fx, D), refine)
     s = float(window_coordinate(delta, n, Bi)) if delta > 0.0 else 0.0
-    floor = R_EDGE if s > S_EDGE else 1.0
+    # R holds the exact axial sheath (A8) with its MARGIN, whatever the outer zone dissipates
+    floor = max(R_EDGE if s > S_EDGE else 1.0,
+                _outer_radius(np.array([axial.plug_radius(n, Bi)])))
     if isinstance(resolution, str) and n >= 1.0 and S_EDGE < s < EDGE_BAND * S_EDGE:
         spec["nr"] *= EDGE_RADIAL
     R = max(R, floor)
@@ -415,7 +424,8 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     extrapolated). D takes the correction the identity D = -F.U gives it, -U.(F - F_N):
     every level satisfies the identity to its energy gap, so D's levels are a mixture of
     Fx's and Fz's and have no order of their own."""
-    disc, res, r_y = fine.disc, fine.res, fine.r_y
+    disc, res = fine.disc, fine.res
+    gd_drawn, r_y = _drawn(disc, res, n, Bi)
     F, D = np.array(res.F, dtype=float), fine.D
     grid_extra: dict = {}
     if coarse:
@@ -457,7 +467,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=residual,
         iterations=res.iterations, seconds=0.0, converged=converged, reason=reason,
         method="conic", r=disc.r, theta=theta, u=u, v=even(fields["v"]), w=even(fields["w"]),
-        gammadot=even(_drawn_gammadot(disc, res, Bi, r_y)), tau=even(_nodal(disc, res.tau)),
+        gammadot=even(gd_drawn), tau=even(_nodal(disc, res.tau)),
         r_yield=yield_surface.resample(theta, even(r_y)),
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "R": R,
               "wall_fraction": wall_fraction(spec["wall"], wall_layer(n, Bi)),
