@@ -11,8 +11,9 @@ iterative refinement. On each it reads max r_y two ways:
 
 * ``tail``: the solver's rule, :func:`vpswim.cylinder.yield_surface.dissipation_yield_radius`
   over the points of ``conic._yielded`` (``conic.PLUG_TOL``, ``GDOT_TOL``, ``TAIL_SHARE``);
-* ``pointwise``: the rule it replaced, the outermost node where a quadrature point has
-  tau >= Bi (1 - 1e-4) or gdot >= 1e-4 max(gdot);
+* ``pointwise``: the rule R followed before (it still draws the surface, ``conic._drawn``),
+  the outermost node where a quadrature point has tau >= Bi (1 - 1e-4) or gdot >= 1e-4
+  max(gdot);
 
 and prints the spread of each over the four solves as a share of R - 1 (R - 1 follows it
 MARGIN-fold), and how far the four solves' F_x differ. Then the truncation error of R: the finest
