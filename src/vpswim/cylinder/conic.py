@@ -199,15 +199,13 @@ def _outer_yield(disc: Discretisation, res: ConicResult, n: float, Bi: float,
         _nodal(disc, res.gammadot), n)
 
 
-def _drawn(disc: Discretisation, res: ConicResult, n: float, Bi: float
-           ) -> tuple[np.ndarray, np.ndarray]:
-    """The drawn yield surface: nodal gdot of the :func:`_yielded` points, and the outer
-    yield radius past the outermost of them on each ray (:func:`_outer_yield` can lie well
-    inside it where the outer zone dissipates next to nothing, as for n < 1 at small Bi).
-    A point's test can flip with the iterate's last bits where a weak zone's stress sits at
-    Bi, so this radius, unlike :func:`_outer_yield`'s, may differ between machines there."""
-    gd = np.maximum(_nodal(disc, np.where(_yielded(res, Bi), res.gammadot, 0.0)), 0.0)
-    return gd, yield_surface.outer_yield_radius(disc.r, gd, n)
+def _drawn(disc: Discretisation, res: ConicResult, Bi: float) -> np.ndarray:
+    """Nodal gdot of the :func:`_yielded` points: the drawn field, whose outer yield radius
+    is the drawn surface (:func:`_outer_yield` can lie well inside it where the outer zone
+    dissipates next to nothing, as for n < 1 at small Bi). A point's test can flip with the
+    iterate's last bits where a weak zone's stress sits at Bi, so that radius, unlike
+    :func:`_outer_yield`'s, may differ between machines there."""
+    return np.maximum(_nodal(disc, np.where(_yielded(res, Bi), res.gammadot, 0.0)), 0.0)
 
 
 @dataclass
@@ -239,7 +237,8 @@ def _run(n: float, Bi: float, U: tuple[float, float], R: float, spec: dict,
     disc = discretise(n, Bi, R, spec, U)
     res = solve_program(disc, n, Bi, U, *tols)
     log.debug("conic R=%.4g %s: F=%s %s in %d it", R, spec, res.F, res.status, res.iterations)
-    return _Level(disc, res, _outer_yield(disc, res, n, Bi, U), _drawn(disc, res, n, Bi)[1],
+    drawn = yield_surface.outer_yield_radius(disc.r, _drawn(disc, res, Bi), n)
+    return _Level(disc, res, _outer_yield(disc, res, n, Bi, U), drawn,
                   dissipation(disc, res, n, Bi))
 
 
@@ -424,8 +423,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     extrapolated). D takes the correction the identity D = -F.U gives it, -U.(F - F_N):
     every level satisfies the identity to its energy gap, so D's levels are a mixture of
     Fx's and Fz's and have no order of their own."""
-    disc, res = fine.disc, fine.res
-    gd_drawn, r_y = _drawn(disc, res, n, Bi)
+    disc, res, r_y = fine.disc, fine.res, fine.drawn
     F, D = np.array(res.F, dtype=float), fine.D
     grid_extra: dict = {}
     if coarse:
@@ -467,7 +465,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         n=n, Bi=Bi, delta=delta, Fx=Fx, Fz=Fz, D=D, energy_gap=energy_gap, residual=residual,
         iterations=res.iterations, seconds=0.0, converged=converged, reason=reason,
         method="conic", r=disc.r, theta=theta, u=u, v=even(fields["v"]), w=even(fields["w"]),
-        gammadot=even(gd_drawn), tau=even(_nodal(disc, res.tau)),
+        gammadot=even(_drawn(disc, res, Bi)), tau=even(_nodal(disc, res.tau)),
         r_yield=yield_surface.resample(theta, even(r_y)),
         grid={"nr": spec["nr"], "ntheta": spec["ntheta"], "R": R,
               "wall_fraction": wall_fraction(spec["wall"], wall_layer(n, Bi)),
