@@ -21,12 +21,10 @@ import math
 import time
 
 import numpy as np
-import yaml
 from _output import write_result
+from _sample import table_grid
 
 from vpswim.cylinder import conic, solve_cylinder
-from vpswim.workflow.config import check_config
-from vpswim.workflow.grids import delta_values
 
 
 def timed(n: float, Bi: float, delta: float, method: str, resolution: str):
@@ -45,11 +43,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--walls", default=str(conic.WALL_FRACTION))
     p.add_argument("--goal", type=float, default=3e-3)
     args = p.parse_args(argv)
-    with open(args.config) as fh:
-        config = check_config(yaml.safe_load(fh))
-    ns = [float(v) for v in args.n.split(",")] if args.n else config["grid"]["n"]
-    deltas = [d for d in delta_values(config["grid"]["delta"])
-              if args.min_delta < d < 0.5 * math.pi][::2]
+    _, grid_n, _, grid_delta = table_grid(args.config)
+    ns = [float(v) for v in args.n.split(",")] if args.n else grid_n
+    deltas = [d for d in grid_delta if args.min_delta < d < 0.5 * math.pi][::2]
     walls = [float(w) for w in args.walls.split(",")]
     for w in walls:
         conic.PRESETS[f"wall{w:g}"] = {**conic.PRESETS["default"], "wall": w}

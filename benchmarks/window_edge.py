@@ -24,14 +24,12 @@ import sys
 import time
 from pathlib import Path
 
-import yaml
 from _output import write_result
+from _sample import table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic
 from vpswim.cylinder.conic_program import solve_program
-from vpswim.workflow.config import check_config
-from vpswim.workflow.grids import delta_values
 
 
 def floats(text: str) -> list[float]:
@@ -47,8 +45,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--config", type=Path, default=Path("config.yaml"))
     args = parser.parse_args(argv)
     nr, ntheta = (int(k) for k in args.ref.split("x"))
-    with open(args.config) as fh:
-        deltas = delta_values(check_config(yaml.safe_load(fh))["grid"]["delta"])
+    deltas = table_grid(args.config)[3]
     print(f"{'n':>4} {'Bi':>7} {'delta':>9} {'s':>5} {'R':>5} {'Fx':>11} {'estimate':>8} "
           f"{'ref Fx':>11} {'diff':>9} {'sec':>5}")
     flagged, total = 0, 0
