@@ -12,6 +12,7 @@ path), its value and what it accepts, so the Snakefile stops before any job runs
 from __future__ import annotations
 
 import copy
+import functools
 import math
 import numbers
 from collections.abc import Iterable, Mapping
@@ -82,9 +83,16 @@ def read_config_file(path: str | Path) -> dict:
 
 # --------------------------------------------------------------------------- validation
 def load_schema(path: str | Path = SCHEMA_PATH) -> dict:
-    """Read the JSON Schema (YAML) of the workflow configuration."""
+    """The JSON Schema (YAML) of the workflow configuration, a copy the caller may change."""
+    return copy.deepcopy(_parsed_schema(str(path)))
+
+
+@functools.cache
+def _parsed_schema(path: str) -> dict:
+    """The schema at ``path``, parsed once per process: the CLI reads eight ranges from it
+    before it parses its arguments, and parsing dominates ``vpswim swim``'s start-up."""
     with open(path) as fh:
-        return yaml.safe_load(fh)
+        return yaml.load(fh, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def schema_range(name: str) -> tuple[float | None, float | None, bool, bool]:
