@@ -1,5 +1,6 @@
-"""What the sampling benchmarks share: the force table's grid from a config, snapping a
-target to it, and a JSON-lines log of finished points that lets an interrupted run resume."""
+"""What the sampling benchmarks share: the force table's grid from a config, the regimes its
+points are stratified by, snapping a target to it, and a JSON-lines log of finished points
+that lets an interrupted run resume."""
 
 from __future__ import annotations
 
@@ -9,10 +10,16 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from vpswim.asymptotics.cylinder import window_coordinate
+from vpswim.cylinder import linear_window
 from vpswim.workflow.config import check_config
 from vpswim.workflow.grids import bi_values, delta_values
 
 Key = tuple[float, float, float]
+
+REGIMES = ("low-Bi", "moderate", "plastic", "near-pi/2", "window", "edge", "past-edge", "deep")
+#: Bi from which the plastic regimes (and the window's edge) are told apart.
+BI_PLASTIC = 64.0
 
 
 def table_grid(path: str | Path) -> tuple[dict, list[float], list[float], list[float]]:
@@ -22,6 +29,33 @@ def table_grid(path: str | Path) -> tuple[dict, list[float], list[float], list[f
     grid = config["grid"]
     return (config, [float(n) for n in grid["n"]], bi_values(grid["Bi"]),
             delta_values(grid["delta"]))
+
+
+def regime(n: float, Bi: float, delta: float) -> str | None:
+    """The stratum of a table point, None at delta = 0.
+
+    ``deep``: delta below the linear response's overlap angle delta_c (App. A.2), any Bi;
+    ``low-Bi`` (Bi <= 1) and ``moderate`` (1 < Bi < BI_PLASTIC), every other delta; for
+    Bi >= BI_PLASTIC, with s = alpha_n Bi^(2/(n+1)) delta (2.10): ``window`` (s < 1,
+    delta < 0.3), ``edge`` (1 <= s <= 30), ``past-edge`` (s > 30, delta < 0.3),
+    ``plastic`` (0.3 <= delta < 1.3) and ``near-pi/2`` (delta >= 1.3).
+    """
+    if delta <= 0.0:
+        return None
+    if delta < linear_window.overlap_angle(n, Bi):
+        return "deep"
+    if Bi <= 1.0:
+        return "low-Bi"
+    if Bi < BI_PLASTIC:
+        return "moderate"
+    s = float(window_coordinate(delta, n, Bi))
+    if s < 1.0 and delta < 0.3:
+        return "window"
+    if 1.0 <= s <= 30.0:
+        return "edge"
+    if delta < 0.3:
+        return "past-edge"
+    return "plastic" if delta < 1.3 else "near-pi/2"
 
 
 def snap(grid: np.ndarray, target: float) -> float:

@@ -65,43 +65,20 @@ import time
 
 import numpy as np
 from _output import write_result
-from _sample import PointLog, table_grid
+from _sample import REGIMES, PointLog, regime, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder import conic, linear_window, solve_cylinder
+from vpswim.cylinder import conic, solve_cylinder
 from vpswim.cylinder.conic_program import SOLVED
 from vpswim.io import read_netcdf
 from vpswim.table.schema import validate_table
 
-REGIMES = ("low-Bi", "moderate", "plastic", "near-pi/2", "window", "edge", "past-edge", "deep")
-#: Bi from which the plastic regimes (and the window's edge) are told apart.
-BI_PLASTIC = 64.0
 #: The accuracy goal: |dF_c| <= ABS_GOAL |F|, and <= REL_GOAL |F_c| where |F_c| >= BIG |F|.
 ABS_GOAL, REL_GOAL, BIG = 3e-3, 1e-2, 5e-2
 #: Largest number of points solved with ALG2 (--alg2), and their largest Bi.
 ALG2_POINTS, ALG2_BI_MAX = 8, 64.0
 #: The plain grid whose R serves the deep window's reference.
 DEEP_CELLS = 40
-
-
-def regime(n: float, Bi: float, delta: float) -> str | None:
-    """The stratum of a table point (module docstring), None at delta = 0."""
-    if delta <= 0.0:
-        return None
-    if delta < linear_window.overlap_angle(n, Bi):
-        return "deep"
-    if Bi <= 1.0:
-        return "low-Bi"
-    if Bi < BI_PLASTIC:
-        return "moderate"
-    s = float(window_coordinate(delta, n, Bi))
-    if s < 1.0 and delta < 0.3:
-        return "window"
-    if 1.0 <= s <= 30.0:
-        return "edge"
-    if delta < 0.3:
-        return "past-edge"
-    return "plastic" if delta < 1.3 else "near-pi/2"
 
 
 def sample(ns: list[float], bis: list[float], deltas: list[float], per_regime: int,

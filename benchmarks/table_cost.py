@@ -6,7 +6,8 @@ Draws a stratified random sample of the (n, Bi, delta) points of a workflow conf
 seconds, the certified fraction, the solver's error estimates, and the projected
 wall time of the whole table on ``--cores`` cores. With ``--cached`` it solves nothing
 and summarises instead the points a (partial) workflow run has cached in
-``results/points/<method>-<resolution>/`` (their recorded solve times and errors). The
+``results/points/<method>-<resolution>/`` (their recorded solve times and errors), per n,
+per regime (``_sample.regime``) and per route of the solver (:func:`routes`). The
 summary goes to results/benchmarks/table_cost.json.
 
     python benchmarks/table_cost.py --sample 40 [--config config.yaml] [--seed 0]
@@ -16,6 +17,7 @@ summary goes to results/benchmarks/table_cost.json.
 from __future__ import annotations
 
 import argparse
+import json
 import random
 import resource
 import time
@@ -23,6 +25,7 @@ import time
 import numpy as np
 import yaml
 from _output import write_result
+from _sample import REGIMES, regime
 
 from vpswim.io import read_netcdf
 from vpswim.workflow.config import check_config
@@ -76,34 +79,72 @@ def main() -> None:
 
 
 def summarise_cache(config: dict, name: str, pts: list, cores: int) -> dict:
-    """Per-n and overall statistics of the points cached by the workflow's solve rule."""
+    """Per-n, per-regime and per-route statistics of the points cached by the workflow's
+    solve rule: where the table's time goes, and which of the solver's routes costs it."""
     method, resolution = config["method"], config["resolution"]
-    by_n: dict[float, tuple[list, list, list]] = {}
+    recs = []
     for n, Bi, delta in pts:
         try:
             rec = read_netcdf(point_path(n, Bi, delta, method, resolution))
         except ValueError:  # not solved yet
             continue
         F = np.hypot(float(rec["Fx"].item()), float(rec["Fz"].item()))
-        err = float(np.hypot(rec["Fx_error"].item(), rec["Fz_error"].item())) / F
-        secs, conv, errs = by_n.setdefault(n, ([], [], []))
-        secs.append(float(rec["seconds"].item()))
-        conv.append(int(rec["converged"].item()) == 1)
-        errs.append(err)
+        grid = json.loads(rec.attrs.get("grid", "{}"))
+        recs.append({"n": n, "regime": regime(n, Bi, delta) or "delta = 0",
+                     "routes": routes(grid), "seconds": float(rec["seconds"].item()),
+                     "converged": int(rec["converged"].item()) == 1,
+                     "error": float(np.hypot(rec["Fx_error"].item(),
+                                             rec["Fz_error"].item())) / F})
     print(f"# {name}: {len(pts)} points, method {method}, "
-          f"resolution {resolution}; cached: {sum(len(v[0]) for v in by_n.values())}")
-    per_n = []
-    for n, (secs, conv, errs) in sorted(by_n.items()):
-        print(f"n = {n:g}: {len(secs)} points, mean {np.mean(secs):.2f} s (median "
-              f"{np.median(secs):.2f}, max {max(secs):.1f}); certified {sum(conv)}; error "
-              f"estimate median {np.nanmedian(errs):.1e}, max {np.nanmax(errs):.1e}")
-        per_n.append({"n": n, "points": len(secs), "mean_s": float(np.mean(secs)),
-                      "median_s": float(np.median(secs)), "max_s": max(secs),
-                      "certified": sum(conv), "error_median": float(np.nanmedian(errs)),
-                      "error_max": float(np.nanmax(errs))})
-    total = summary(*(sum((v[k] for v in by_n.values()), []) for k in range(3)), len(pts),
-                    cores)
-    return {"per_n": per_n, **total}
+          f"resolution {resolution}; cached: {len(recs)}")
+    total_s = sum(r["seconds"] for r in recs)
+    groups = {"n": sorted({r["n"] for r in recs}),
+              "regime": [g for g in ("delta = 0", *REGIMES) if any(r["regime"] == g
+                                                                   for r in recs)],
+              "route": ROUTES}
+    out: dict = {}
+    for key, names in groups.items():
+        print(f"\n{'by ' + key:>12} {'points':>7} {'mean s':>7} {'median':>7} {'max':>7} "
+              f"{'share of time':>13} {'certified':>9} {'max err/|F|':>11}")
+        rows = []
+        for g in names:
+            sel = [r for r in recs if (g in r["routes"] if key == "route" else r[key] == g)]
+            if not sel:
+                continue
+            secs = [r["seconds"] for r in sel]
+            row = {key: g, "points": len(sel), "mean_s": float(np.mean(secs)),
+                   "median_s": float(np.median(secs)), "max_s": max(secs),
+                   "share": sum(secs) / total_s, "certified": sum(r["converged"] for r in sel),
+                   "error_max": float(np.nanmax([r["error"] for r in sel]))}
+            rows.append(row)
+            print(f"{g!s:>12} {row['points']:7d} {row['mean_s']:7.2f} {row['median_s']:7.2f} "
+                  f"{row['max_s']:7.1f} {row['share']:13.1%} {row['certified']:9d} "
+                  f"{row['error_max']:11.1e}")
+        out[f"per_{key}"] = rows
+    total = summary(*([r[k] for r in recs] for k in ("seconds", "converged", "error")),
+                    len(pts), cores)
+    return {**out, **total}
+
+
+#: The routes a conic solve can take, as its record's ``grid`` shows them (``conic.solve``).
+ROUTES = ("linear", "plain", "edge-radial", "tight-gap", "regrown", "re-solved")
+
+
+def routes(grid: dict) -> set[str]:
+    """The routes of one cached solve: ``linear`` (the deep window's linear response),
+    ``edge-radial`` (EDGE_RADIAL times the radial cells), ``tight-gap`` (WINDOW_GAP_TOL),
+    ``re-solved`` (the energy gap's tighter re-solve), ``regrown`` (more solves than the
+    probe and three levels: R grown or shrunk), ``plain`` (none of these)."""
+    if "linear_response" in grid:
+        return {"linear"}
+    tols = grid.get("clarabel_tol", [None, None, None])
+    found = {name for name, hit in (
+        ("edge-radial", grid.get("nr", 0) > grid.get("ntheta", 0)),
+        ("tight-gap", tols[1] is not None),
+        ("re-solved", bool(tols[2])),
+        ("regrown", grid.get("solves", 0) > 4 * (1 + bool(tols[2]))),
+    ) if hit}
+    return found or {"plain"}
 
 
 def summary(secs: list, conv: list, errs: list, n_points: int, cores: int) -> dict:
