@@ -15,8 +15,6 @@ from vpswim.cylinder import linear_window
 from vpswim.workflow.config import check_config
 from vpswim.workflow.grids import bi_values, delta_values
 
-Key = tuple[float, float, float]
-
 REGIMES = ("low-Bi", "moderate", "plastic", "near-pi/2", "window", "edge", "past-edge", "deep")
 #: Bi from which the plastic regimes (and the window's edge) are told apart.
 BI_PLASTIC = 64.0
@@ -64,16 +62,18 @@ def snap(grid: np.ndarray, target: float) -> float:
 
 
 class PointLog:
-    """Finished points, one JSON record a line, keyed by their (n, Bi, delta).
+    """Finished points, one JSON record a line, keyed by the record's ``fields``
+    (default its (n, Bi, delta)).
 
     Records are appended as each point finishes (one write a line); a last line cut short
     by a crash is ignored on reading, so the point is solved again.
     """
 
-    def __init__(self, path: str | Path) -> None:
+    def __init__(self, path: str | Path, fields: tuple[str, ...] = ("n", "Bi", "delta")) -> None:
         self.path = Path(path)
+        self.fields = fields
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.done: dict[Key, dict] = {}
+        self.done: dict[tuple, dict] = {}
         if self.path.is_file():
             text = self.path.read_text()
             if text and not text.endswith("\n"):  # cut short: end it, so appends start afresh
@@ -84,9 +84,13 @@ class PointLog:
                     rec = json.loads(line)
                 except json.JSONDecodeError:
                     continue
-                self.done[(rec["n"], rec["Bi"], rec["delta"])] = rec
+                self.done[self.key(rec)] = rec
 
-    def get(self, key: Key) -> dict | None:
+    def key(self, rec: dict) -> tuple:
+        """The record's values of ``fields``."""
+        return tuple(rec[name] for name in self.fields)
+
+    def get(self, key: tuple) -> dict | None:
         """The finished record of ``key``, or None."""
         return self.done.get(key)
 
@@ -94,4 +98,4 @@ class PointLog:
         """Record a finished point (a line of its own, flushed at once)."""
         with self.path.open("a") as fh:
             fh.write(json.dumps(rec) + "\n")
-        self.done[(rec["n"], rec["Bi"], rec["delta"])] = rec
+        self.done[self.key(rec)] = rec

@@ -1,0 +1,138 @@
+"""Is any grid converged at the window's edge? Refine the grid, then grow R, until F settles.
+
+Usage::
+
+    python benchmarks/edge_convergence.py [--n 0.5] [--log2-bi 10] [--s 6]
+        [--grids 40x40,80x40,160x40,160x80] [--grow 1,2,4] [--jobs 2] [--config config.yaml]
+
+For each (n, Bi) and each target window coordinate s = alpha_n Bi^(2/(n+1)) delta (2.10)
+the table delta of ``--config`` nearest s (in log) is taken, and ``conic.solve``
+(``default``) gives the starting outer radius R0. Then plain grids (radial x azimuthal
+cells, ``--grids``, on the default preset's radial mapping) are solved on every radius
+R = 1 + g (R0 - 1), g in ``--grow``, with the duality gap driven to
+``conic.WINDOW_GAP_TOL``. Per solve it prints F_x, F_z, the outer yield radius (the one that
+sets R, ``conic._outer_yield``; NaN where the yielded zone reaches R) and the seconds.
+
+The verdict per point, on the accuracy goal's scale (0.3 % of |F|): ``grid`` is the move of
+F over the last two grid refinements on the largest R, ``radius`` the move over the last
+two radii on the finest grid; the point is settled when both are below 0.3 %. A yielded zone
+that reaches R on the largest R is reported as such: no grid on that R can be converged.
+Solves are appended to ``--solves`` (JSON lines) as they finish and not repeated, so a run
+resumes; the verdicts go to results/benchmarks/edge_convergence.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import multiprocessing
+import sys
+import time
+
+import numpy as np
+from _output import write_result
+from _sample import PointLog, snap, table_grid
+
+from vpswim.asymptotics.cylinder import window_coordinate
+from vpswim.cylinder import conic
+
+#: The accuracy goal on |F| that a settled point's last two moves must meet.
+SETTLED = 3e-3
+FIELDS = ("n", "Bi", "delta", "grow", "nr", "ntheta")
+
+
+def floats(text: str) -> list[float]:
+    return [float(x) for x in text.split(",")]
+
+
+def grids(text: str) -> list[tuple[int, int]]:
+    return [tuple(int(k) for k in g.split("x")) for g in text.split(",")]  # type: ignore[misc]
+
+
+def solve_one(task: tuple) -> dict:
+    """One plain grid on one radius (a worker's job)."""
+    n, Bi, delta, R0, g, nr, ntheta = task
+    U = (math.sin(delta), math.cos(delta))
+    R = 1.0 + g * (R0 - 1.0)
+    spec = {**conic.PRESETS["default"], "nr": nr, "ntheta": ntheta}
+    t0 = time.process_time()
+    level = conic._run(n, Bi, U, R, spec, (conic.default_tol(n, delta), conic.WINDOW_GAP_TOL,
+                                           None))
+    r_y = float(np.max(level.r_y)) if level.inside else math.nan
+    return {"n": n, "Bi": Bi, "delta": delta, "grow": g, "nr": nr, "ntheta": ntheta, "R": R,
+            "Fx": float(level.res.F[0]), "Fz": float(level.res.F[1]), "r_y": r_y,
+            "status": level.res.status, "gap": float(level.res.gap),
+            "cpu_s": time.process_time() - t0}
+
+
+def verdict(solves: list[dict], order: list[tuple[int, int]], grow: list[float]) -> dict:
+    """Moves of F (relative to |F|) over the last two grids and the last two radii."""
+    by = {(r["grow"], r["nr"], r["ntheta"]): r for r in solves}
+
+    def moves(keys: list[tuple]) -> list[float]:
+        F = [np.array([by[k]["Fx"], by[k]["Fz"]]) for k in keys if k in by]
+        pairs = zip(F[1:], F[:-1], strict=True)
+        return [float(np.linalg.norm(a - b) / np.linalg.norm(b)) for a, b in pairs]
+
+    grid_moves = moves([(grow[-1], *g) for g in order])
+    radius_moves = moves([(g, *order[-1]) for g in grow])
+    last = by.get((grow[-1], *order[-1]))
+    reaches = last is not None and math.isnan(last["r_y"])
+    settled = (len(grid_moves) >= 2 and max(grid_moves[-2:]) < SETTLED
+               and len(radius_moves) >= 2 and max(radius_moves[-2:]) < SETTLED and not reaches)
+    return {"grid_moves": grid_moves, "radius_moves": radius_moves,
+            "reaches_R": reaches, "settled": settled}
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--n", type=floats, default=[0.5])
+    p.add_argument("--log2-bi", type=floats, default=[10.0])
+    p.add_argument("--s", type=floats, default=[6.0])
+    p.add_argument("--grids", type=grids, default=grids("40x40,80x40,160x40,160x80"))
+    p.add_argument("--grow", type=floats, default=[1.0, 2.0, 4.0])
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--config", default="config.yaml")
+    p.add_argument("--solves", default="results/benchmarks/edge_convergence.solves.jsonl")
+    args = p.parse_args(argv)
+    deltas = np.array([d for d in table_grid(args.config)[3] if d > 0.0])
+    log = PointLog(args.solves, FIELDS)
+    points = []
+    for n in args.n:
+        for Bi in (2.0**k for k in args.log2_bi):
+            for s in args.s:
+                delta = snap(deltas, s / float(window_coordinate(1.0, n, Bi)))
+                sol = conic.solve(n, Bi, delta)
+                points.append((n, Bi, delta, float(sol.grid["R"]), sol))
+    tasks = [(n, Bi, delta, R0, g, nr, nt) for n, Bi, delta, R0, _ in points
+             for g in args.grow for nr, nt in args.grids
+             if log.get((n, Bi, delta, g, nr, nt)) is None]
+    print(f"{'n':>4} {'Bi':>7} {'delta':>9} {'grow':>4} {'grid':>7} {'R':>6} {'Fx':>12} "
+          f"{'Fz':>12} {'r_y':>6} {'cpu s':>6}")
+    with multiprocessing.Pool(args.jobs) as pool:
+        for rec in pool.imap_unordered(solve_one, tasks):
+            log.append(rec)
+            print(f"{rec['n']:4g} {rec['Bi']:7.1f} {rec['delta']:9.3g} {rec['grow']:4g} "
+                  f"{rec['nr']:>3}x{rec['ntheta']:<3} {rec['R']:6.2f} {rec['Fx']:12.6g} "
+                  f"{rec['Fz']:12.6g} {rec['r_y']:6.2f} {rec['cpu_s']:6.0f}", flush=True)
+    out = []
+    for n, Bi, delta, R0, sol in points:
+        solves = [r for r in log.done.values() if (r["n"], r["Bi"], r["delta"]) == (n, Bi, delta)]
+        v = verdict(solves, args.grids, args.grow)
+        s = float(window_coordinate(delta, n, Bi))
+        print(f"n = {n:g}, Bi = {Bi:g}, delta = {delta:.3g} (s = {s:.2f}, R0 = {R0:.2f}; "
+              f"default Fx = {sol.Fx:.6g} +- {sol.Fx_error:.2g}): grid moves "
+              f"{', '.join(f'{m:.1e}' for m in v['grid_moves'])}; radius moves "
+              f"{', '.join(f'{m:.1e}' for m in v['radius_moves'])}; "
+              f"{'settled' if v['settled'] else 'NOT settled'}"
+              f"{' (yielded zone reaches R)' if v['reaches_R'] else ''}")
+        out.append({"n": n, "Bi": Bi, "delta": delta, "s": s, "R0": R0, "default_Fx": sol.Fx,
+                    "default_Fz": sol.Fz, "default_Fx_error": sol.Fx_error,
+                    "default_Fz_error": sol.Fz_error, **v, "solves": solves})
+    write_result(__file__, {"grids": args.grids, "grow": args.grow, "settled_below": SETTLED,
+                            "points": out})
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
