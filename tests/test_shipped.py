@@ -75,6 +75,26 @@ def test_shipped_points_re_solve_within_their_error_bars(table_under_test):
     assert shipped.disagreements(ds, picked) == []
 
 
+def test_package_table_has_a_bar_and_a_certificate_at_every_point():
+    """The shipped table (the default preset: Richardson or linear-window bars) carries a
+    finite, non-negative Fx_error and Fz_error at every point, and the stored forces keep
+    the energy identity D = -F.U (2.20) within the certified gap ``conic.GAP_TOL``."""
+    from vpswim.cylinder import conic
+
+    if not shipped.SHIPPED.is_file():
+        pytest.skip(f"no force table is shipped at {shipped.SHIPPED} ({shipped.HOW_TO_SHIP})")
+    ds = read_netcdf(shipped.SHIPPED)
+    for name in ("Fx_error", "Fz_error"):
+        bar = ds[name].values
+        assert np.isfinite(bar).all() and (bar >= 0.0).all(), name
+    delta = ds["delta"].values[None, None, :]
+    work = ds["Fx"].values * np.sin(delta) + ds["Fz"].values * np.cos(delta)
+    D = ds["D"].values
+    assert (ds["converged"].values == 1).all()
+    assert float(np.max(np.abs(D + work) / D)) <= conic.GAP_TOL
+    assert float(np.max(ds["energy_gap"].values)) <= conic.GAP_TOL
+
+
 def test_a_force_off_by_more_than_its_error_bar_is_reported(built_table):
     ds = read_netcdf(built_table)
     (i, j, k), = shipped.sample_points(ds, 1)
@@ -172,7 +192,8 @@ def test_largest_error_bars_per_regime():
     fz_error[0, 0, 0] = 0.03 * Fz[0, 0, 0]  # Bi < 1
     ds["Fx_error"] = (ds["Fx"].dims, fx_error)
     ds["Fz_error"] = (ds["Fz"].dims, fz_error)
+    F = np.hypot(Fx, Fz)
     viscous, window, plastic = (shipped.largest_error_bars(ds)[r] for r in shipped.REGIMES)
-    assert viscous == (pytest.approx(0.03), (1.0, 0.25, 0.0))
-    assert window == (pytest.approx(0.02), (1.0, 64.0, 1e-3))
-    assert plastic == (pytest.approx(0.01), (1.0, 64.0, 1.0))
+    assert viscous == (pytest.approx(0.03 * abs(Fz[0, 0, 0]) / F[0, 0, 0]), (1.0, 0.25, 0.0))
+    assert window == (pytest.approx(0.02 * abs(Fx[0, 1, 1]) / F[0, 1, 1]), (1.0, 64.0, 1e-3))
+    assert plastic == (pytest.approx(0.01 * abs(Fz[0, 1, 2]) / F[0, 1, 2]), (1.0, 64.0, 1.0))

@@ -164,20 +164,19 @@ def ship(source: str | os.PathLike, dest: str | os.PathLike | None = None, *,
 
 
 def largest_error_bars(ds: xr.Dataset) -> dict[str, tuple[float, tuple[float, float, float]]]:
-    """Per regime of :data:`REGIMES`: the largest relative error bar of F_x or F_z and where.
+    """Per regime of :data:`REGIMES`: the largest error bar of F_x or F_z relative to |F|,
+    and where.
 
-    The error bar is ``|F_error / F|`` of the component (``Fx_error``, ``Fz_error``; NaN:
-    none), F_x read where delta > 0 and F_z where delta < pi/2. The window coordinate is
+    The error bar is ``max(Fx_error, Fz_error) / |F|`` (NaN: no estimate), the scale of the
+    accuracy goal (a component's bar relative to the component itself is large wherever the
+    component vanishes: F_x as delta -> 0, F_z as delta -> pi/2). The window coordinate is
     s = alpha_n Bi^(2/(n+1)) delta (A.2) and beta = BETA_WINDOW (3.18). A regime without
     points or estimates maps to (NaN, (NaN, NaN, NaN)).
     """
     n, Bi, delta = np.meshgrid(ds["n"].values, ds["Bi"].values, ds["delta"].values,
                                indexing="ij")
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rel_x = np.where(delta > 0, np.abs(ds["Fx_error"].values / ds["Fx"].values), np.nan)
-        rel_z = np.where(delta < np.pi / 2 - 1e-12,
-                         np.abs(ds["Fz_error"].values / ds["Fz"].values), np.nan)
-    rel = np.fmax(rel_x, rel_z)
+    rel = (np.fmax(np.abs(ds["Fx_error"].values), np.abs(ds["Fz_error"].values))
+           / np.hypot(ds["Fx"].values, ds["Fz"].values))
     s = window_coordinate(delta, n, Bi)
     masks = (Bi < 1, (Bi >= 1) & (s <= BETA_WINDOW), (Bi >= 1) & (s > BETA_WINDOW))
     out = {}
@@ -208,7 +207,7 @@ def provenance_summary(ds: xr.Dataset) -> dict[str, str]:
                       "per point",
     }
     for regime, (rel, (n, Bi, delta)) in largest_error_bars(ds).items():
-        out[f"largest error bar, {regime}"] = (
+        out[f"largest error bar / |F|, {regime}"] = (
             "no estimate" if np.isnan(rel) else
             f"{100 * rel:.3g} % at (n, Bi, delta) = ({n:g}, {Bi:g}, {delta:.4g})")
     return out
