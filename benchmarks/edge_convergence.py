@@ -11,12 +11,17 @@ the table delta of ``--config`` nearest s (in log) is taken, and ``conic.solve``
 cells, ``--grids``, on the default preset's radial mapping) are solved on every radius
 R = 1 + g (R0 - 1), g in ``--grow``, with the duality gap driven to
 ``conic.WINDOW_GAP_TOL``. Per solve it prints F_x, F_z, the outer yield radius (the one that
-sets R, ``conic._outer_yield``; NaN where the yielded zone reaches R) and the seconds.
+sets R, ``conic._outer_yield``; NaN where the yielded zone reaches R), the duality gap the
+interior-point solve reached, its status, and the seconds.
 
 The verdict per point, on the accuracy goal's scale (0.3 % of |F|): ``grid`` is the move of
 F over the last two grid refinements on the largest R, ``radius`` the move over the last
 two radii on the finest grid; the point is settled when both are below 0.3 %. A yielded zone
 that reaches R on the largest R is reported as such: no grid on that R can be converged.
+The largest duality gap among the solves of the two sequences is printed with the verdict:
+at the window's edge F_x is a share sigma = |F_x sin delta| / D of 1e-4 or less of the
+dissipation, so a solve that stops short of the tight gap can give an F_x that is wrong by
+tens of per cent while its objective is right.
 Solves are appended to ``--solves`` (JSON lines) as they finish and not repeated, so a run
 resumes; the verdicts go to results/benchmarks/edge_convergence.json.
 """
@@ -74,14 +79,16 @@ def verdict(solves: list[dict], order: list[tuple[int, int]], grow: list[float])
         pairs = zip(F[1:], F[:-1], strict=True)
         return [float(np.linalg.norm(a - b) / np.linalg.norm(b)) for a, b in pairs]
 
-    grid_moves = moves([(grow[-1], *g) for g in order])
-    radius_moves = moves([(g, *order[-1]) for g in grow])
+    grid_keys = [(grow[-1], *g) for g in order]
+    radius_keys = [(g, *order[-1]) for g in grow]
+    grid_moves, radius_moves = moves(grid_keys), moves(radius_keys)
+    worst = max((by[k]["gap"] for k in {*grid_keys, *radius_keys} if k in by), default=math.nan)
     last = by.get((grow[-1], *order[-1]))
     reaches = last is not None and math.isnan(last["r_y"])
     settled = (len(grid_moves) >= 2 and max(grid_moves[-2:]) < SETTLED
                and len(radius_moves) >= 2 and max(radius_moves[-2:]) < SETTLED and not reaches)
     return {"grid_moves": grid_moves, "radius_moves": radius_moves,
-            "reaches_R": reaches, "settled": settled}
+            "reaches_R": reaches, "settled": settled, "worst_gap": worst}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -108,13 +115,14 @@ def main(argv: list[str] | None = None) -> int:
              for g in args.grow for nr, nt in args.grids
              if log.get((n, Bi, delta, g, nr, nt)) is None]
     print(f"{'n':>4} {'Bi':>7} {'delta':>9} {'grow':>4} {'grid':>7} {'R':>6} {'Fx':>12} "
-          f"{'Fz':>12} {'r_y':>6} {'cpu s':>6}")
+          f"{'Fz':>12} {'r_y':>6} {'gap':>8} {'cpu s':>6}  status")
     with multiprocessing.Pool(args.jobs) as pool:
         for rec in pool.imap_unordered(solve_one, tasks):
             log.append(rec)
             print(f"{rec['n']:4g} {rec['Bi']:7.1f} {rec['delta']:9.3g} {rec['grow']:4g} "
                   f"{rec['nr']:>3}x{rec['ntheta']:<3} {rec['R']:6.2f} {rec['Fx']:12.6g} "
-                  f"{rec['Fz']:12.6g} {rec['r_y']:6.2f} {rec['cpu_s']:6.0f}", flush=True)
+                  f"{rec['Fz']:12.6g} {rec['r_y']:6.2f} {rec['gap']:8.1e} {rec['cpu_s']:6.0f}  "
+                  f"{rec['status']}", flush=True)
     out = []
     for n, Bi, delta, R0, sol in points:
         solves = [r for r in log.done.values() if (r["n"], r["Bi"], r["delta"]) == (n, Bi, delta)]
@@ -124,6 +132,7 @@ def main(argv: list[str] | None = None) -> int:
               f"default Fx = {sol.Fx:.6g} +- {sol.Fx_error:.2g}): grid moves "
               f"{', '.join(f'{m:.1e}' for m in v['grid_moves'])}; radius moves "
               f"{', '.join(f'{m:.1e}' for m in v['radius_moves'])}; "
+              f"largest duality gap of these solves {v['worst_gap']:.1e}; "
               f"{'settled' if v['settled'] else 'NOT settled'}"
               f"{' (yielded zone reaches R)' if v['reaches_R'] else ''}")
         out.append({"n": n, "Bi": Bi, "delta": delta, "s": s, "R0": R0, "default_Fx": sol.Fx,
