@@ -56,6 +56,11 @@ def regime(n: float, Bi: float, delta: float) -> str | None:
     return "plastic" if delta < 1.3 else "near-pi/2"
 
 
+def floats(text: str) -> list[float]:
+    """A comma-separated list of numbers, as the benchmarks' options take them."""
+    return [float(x) for x in text.split(",")]
+
+
 def snap(grid: np.ndarray, target: float) -> float:
     """The value of the positive ``grid`` nearest ``target`` in log."""
     return float(grid[np.argmin(abs(np.log(grid / target)))])

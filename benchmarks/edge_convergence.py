@@ -36,7 +36,7 @@ import time
 
 import numpy as np
 from _output import write_result
-from _sample import PointLog, snap, table_grid
+from _sample import PointLog, floats, snap, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic
@@ -44,10 +44,6 @@ from vpswim.cylinder import conic
 #: The accuracy goal on |F| that a settled point's last two moves must meet.
 SETTLED = 3e-3
 FIELDS = ("n", "Bi", "delta", "grow", "nr", "ntheta")
-
-
-def floats(text: str) -> list[float]:
-    return [float(x) for x in text.split(",")]
 
 
 def grids(text: str) -> list[tuple[int, int]]:

@@ -20,12 +20,9 @@ import sys
 import time
 
 from _output import write_result
+from _sample import floats
 
 from vpswim.cylinder import conic, conic_program
-
-
-def floats(text: str) -> list[float]:
-    return [float(x) for x in text.split(",")]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -25,15 +25,11 @@ import time
 from pathlib import Path
 
 from _output import write_result
-from _sample import table_grid
+from _sample import floats, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic
 from vpswim.cylinder.conic_program import solve_program
-
-
-def floats(text: str) -> list[float]:
-    return [float(x) for x in text.split(",")]
 
 
 def main(argv: list[str] | None = None) -> int:
