@@ -45,6 +45,11 @@ def table_under_test(request, built_table):
     """The package's shipped table (skipped if there is none) or the tests' own."""
     if request.param == "built":
         return read_netcdf(built_table)
+    return _package_table()
+
+
+def _package_table():
+    """The table shipped with the package; the test skips, saying so, when none is."""
     if not shipped.SHIPPED.is_file():
         pytest.skip(f"no force table is shipped at {shipped.SHIPPED} ({shipped.HOW_TO_SHIP})")
     return read_netcdf(shipped.SHIPPED)
@@ -81,9 +86,7 @@ def test_package_table_has_a_bar_and_a_certificate_at_every_point():
     the energy identity D = -F.U (2.20) within the certified gap ``conic.GAP_TOL``."""
     from vpswim.cylinder import conic
 
-    if not shipped.SHIPPED.is_file():
-        pytest.skip(f"no force table is shipped at {shipped.SHIPPED} ({shipped.HOW_TO_SHIP})")
-    ds = read_netcdf(shipped.SHIPPED)
+    ds = _package_table()
     for name in ("Fx_error", "Fz_error"):
         bar = ds[name].values
         assert np.isfinite(bar).all() and (bar >= 0.0).all(), name
