@@ -92,6 +92,12 @@ def _parser() -> argparse.ArgumentParser:
     ship.add_argument("--verify", type=int, default=3,
                       help="cheap points re-solved first, which must agree (0: none)")
     ship.add_argument("--json", action="store_true", help="one JSON object on one line")
+    g = sub.add_parser("optima", help="the optimal gaits (figure 10) shipped with vpswim")
+    ship = g.add_subparsers(dest="action", required=True, parser_class=_Parser).add_parser(
+        "ship", help="ship a finished quick-path run's optima, computed over the shipped table")
+    ship.add_argument("folder", help="the run's optimum files, e.g. results/optimise")
+    ship.add_argument("--to", default=None, help="destination (default: the package's data)")
+    ship.add_argument("--json", action="store_true", help="one JSON object on one line")
     _add_optimise(sub)
     return p
 
@@ -282,6 +288,16 @@ def _table_ship(args: argparse.Namespace) -> dict:
     return {"path": str(dest), "bytes": dest.stat().st_size, **provenance_summary(ds)}
 
 
+def _optima_ship(args: argparse.Namespace) -> dict:
+    from vpswim import optima
+    from vpswim.shipped import load_shipped
+
+    paths = optima.ship(args.folder, load_shipped(), args.to)
+    return {"folder": str(paths[0].parent), "files": len(paths),
+            "bytes": sum(p.stat().st_size for p in paths),
+            "optimiser_revision": optima.optimiser_revision()}
+
+
 def _check_config(args: argparse.Namespace) -> dict:
     from vpswim.workflow import grids
     from vpswim.workflow.config import check_config, read_config_file
@@ -300,6 +316,7 @@ COMMANDS: dict[str, Callable[[argparse.Namespace], dict]] = {
     "check-config": _check_config,
     "optimise": _optimise,
     "table": _table_ship,
+    "optima": _optima_ship,
 }
 
 
