@@ -28,7 +28,7 @@ from vpswim.asymptotics import (
     window_coordinate,
 )
 from vpswim.kinematics import arclength
-from vpswim.swimmer import swim
+from vpswim.swimmer import W_TOL, swim
 from vpswim.waveforms import make_waveform, with_amplitude
 
 SINE = make_waveform("sine", 0.1)
@@ -101,13 +101,15 @@ def test_J_against_its_definition_3_12(name, params):
 @pytest.mark.parametrize("name, params", [("sine", {}), ("square", {"sharpness": 2.0})])
 def test_low_amplitude_plastic_speed_against_the_full_swimmer(name, params):
     # The full solve with the plastic law (3.6)-(3.7) must approach (3.11) as a -> 0;
-    # W_s and P do not depend on n or B_s for F proportional to Bi.
+    # W_s and P do not depend on n or B_s for F proportional to Bi. The error counted is
+    # the part beyond the root finder's absolute tolerance W_TOL, which at a = 1e-5
+    # (W_s ~ 6e-10) is 2e-5 of W_s, more than the error of (3.11) there.
     errors = []
     for a in (1e-5, 1e-4, 1e-3):
         w = make_waveform(name, a, **params)
         r = swim(w, 1.0, 2.0, plastic_law)
-        W2 = low_amplitude_plastic_speed(w) / a**2
-        errors.append(abs(r.W_s / a**2 - W2) / abs(W2))
+        W = low_amplitude_plastic_speed(w)
+        errors.append(max(abs(r.W_s - W) - W_TOL, 0.0) / abs(W))
         assert r.P == pytest.approx(plastic_power_low_amplitude(a, 2.0), rel=10 * a)
     assert errors[0] < errors[1] < errors[2] < 1e-3
     assert errors[0] < 1e-6

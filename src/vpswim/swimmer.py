@@ -1,14 +1,13 @@
 """Force balance of the swimming filament (§2.2): W_s from (2.19), P (2.20), eta (2.21).
 
-``swim`` solves one swimmer with Brent's method; ``sweep`` solves a grid of
-(n, B_s, a) vectorised over the amplitudes with Chandrupatla's method
-(``scipy.optimize.elementwise.find_root``). Both use the same thrust integral,
-evaluated with :func:`vpswim.kinematics.quarter_period_rule`.
+``swim`` solves one swimmer and ``sweep`` a grid of (n, B_s, a), vectorised over the
+amplitudes; both bracket W_s and refine it with :func:`vpswim.roots.find_root`
+(Chandrupatla's method), with the thrust integral evaluated by
+:func:`vpswim.kinematics.quarter_period_rule`.
 """
 
 from __future__ import annotations
 
-import functools
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -17,8 +16,6 @@ from typing import Any
 import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike
-from scipy.optimize import brentq
-from scipy.optimize.elementwise import find_root
 from tqdm.auto import tqdm
 
 from vpswim._checks import ParameterError, require_range
@@ -32,12 +29,13 @@ from vpswim.kinematics import (
     quarter_period_rule,
     slope_angle,
 )
+from vpswim.roots import find_root
 from vpswim.waveforms import Waveform, make_waveform, waveform_params
 
 #: Segment speeds are floored here so that Bi = B_s / V^n stays finite (V^n F stays bounded).
 V_FLOOR = 1e-30
-#: Absolute tolerance on W_s.
-W_TOL = 1e-14
+#: Absolute and relative tolerances on W_s.
+W_TOL, W_RTOL = 1e-14, 1e-13
 #: How many times the lower end of the bracket may be pushed out (doubling 1 - W_s).
 MAX_EXPANSIONS = 10
 
@@ -61,7 +59,8 @@ class SwimResult:
     n, B_s, a
         Power-law index, swimmer Bingham number (2.11), amplitude.
     iterations
-        Evaluations of the thrust integral (2.19) (bracketing and Brent).
+        Evaluations of the thrust integral (2.19): bracketing, Chandrupatla's method and
+        the one at W_s that gives P.
     residual
         The thrust integral (2.19) at W_s.
     """
@@ -168,28 +167,19 @@ def swim(waveform: Waveform, n: float, B_s: float, law: ForceLaw) -> SwimResult:
     zeta, _ = quarter_period_rule()
     Phi = slope_angle(waveform, zeta)
     Q = arclength(waveform)
-
-    @functools.cache
-    def balance(W: float) -> tuple[float, float]:
-        force, P = thrust_and_power(W, Phi, Q, n, B_s, law)
-        return float(force), float(P)
-
-    def f(W: float) -> float:
-        return balance(W)[0]
-
-    lo, hi, ok = _bracket(lambda W, _: np.array([f(float(W[0]))]), np.array([Q]))
-    if not ok[0]:
+    W, converged, evaluations = _solve_many(Phi[None], np.array([Q]), n, B_s, law,
+                                            full_output=True)
+    W, converged, evaluations = float(W[0]), bool(converged[0]), int(evaluations[0])
+    if np.isnan(W):
         return SwimResult(np.nan, np.nan, np.nan, Q, False, n, B_s, waveform.amplitude,
-                          balance.cache_info().misses, np.nan)
-    W, info = brentq(f, lo[0], hi[0], xtol=W_TOL, rtol=1e-13, full_output=True, disp=False)
-    W = float(W)
-    residual, P = balance(W)
+                          evaluations, np.nan)
+    residual, P = (float(x) for x in thrust_and_power(W, Phi, Q, n, B_s, law))
     eta = float(efficiency(W, Q, P, n, B_s, law))
-    return SwimResult(W, P, eta, Q, bool(info.converged), n, B_s, waveform.amplitude,
-                      balance.cache_info().misses, residual)
+    return SwimResult(W, P, eta, Q, converged, n, B_s, waveform.amplitude, evaluations + 1,
+                      residual)
 
 
-def _bracket(f, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _bracket(f, Q: np.ndarray) -> tuple[np.ndarray, ...]:
     """Brackets [lo, hi] with f(lo) >= 0 >= f(hi) for the decreasing thrust (2.19).
 
     ``f(W, rows)`` is the thrust of the swimmers ``rows`` (indices into ``Q``).
@@ -197,40 +187,50 @@ def _bracket(f, Q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     drag Q^n Fz(0) < 0; far below 1 - Q the body is pushed backwards through the
     fluid and the thrust is positive. The first trial, W_s = 1 - Q (every point
     of the body moving backwards in the laboratory frame), already brackets the
-    root for the laws of §2.1; then 1 - W_s is doubled. Returns lo, hi and a
-    mask of the swimmers that were bracketed.
+    root for the laws of §2.1; then 1 - W_s is doubled. Returns lo (NaN where no
+    bracket was found), hi, f at both and the evaluations of ``f`` per swimmer.
     """
     rows = np.arange(Q.size)
     hi = np.ones_like(Q)
-    lo = np.full_like(Q, np.nan)
-    todo = f(hi, rows) <= 0
+    lo, f_lo = np.full_like(Q, np.nan), np.full_like(Q, np.nan)
+    f_hi = np.asarray(f(hi, rows), dtype=float)
+    todo = f_hi <= 0
+    evaluations = np.ones(Q.size, dtype=int)
     for k in range(MAX_EXPANSIONS + 1):
         if not todo.any():
             break
         idx = rows[todo]
         trial = 1.0 - 2.0**k * Q[idx]
-        positive = f(trial, idx) >= 0
-        lo[idx[positive]] = trial[positive]
-        hi[idx[~positive]] = trial[~positive]
+        value = f(trial, idx)
+        evaluations[idx] += 1
+        positive = value >= 0
+        lo[idx[positive]], f_lo[idx[positive]] = trial[positive], value[positive]
+        hi[idx[~positive]], f_hi[idx[~positive]] = trial[~positive], value[~positive]
         todo[idx[positive]] = False
-    return lo, hi, ~np.isnan(lo)
+    return lo, hi, f_lo, f_hi, evaluations
 
 
-def _solve_many(Phi: np.ndarray, Q: np.ndarray, n: float, B_s: float, law: ForceLaw):
-    """W_s for many waveforms at once (rows of ``Phi``): Chandrupatla on a bracket."""
+def _solve_many(Phi: np.ndarray, Q: np.ndarray, n: float, B_s: float, law: ForceLaw, *,
+                full_output: bool = False):
+    """W_s for many waveforms at once (rows of ``Phi``): Chandrupatla on a bracket.
+
+    Returns W_s (NaN where no root was bracketed) and whether it converged; with
+    ``full_output`` also the evaluations of the thrust (2.19) per waveform.
+    """
 
     def f(W: np.ndarray, i: np.ndarray) -> np.ndarray:
         return thrust(W, Phi[i], Q[i], n, B_s, law)
 
-    lo, hi, ok = _bracket(f, Q)
+    lo, hi, f_lo, f_hi, evaluations = _bracket(f, Q)
     W = np.full_like(Q, np.nan)
     converged = np.zeros(Q.size, dtype=bool)
+    ok = ~np.isnan(lo)
     if ok.any():
-        res = find_root(f, (lo[ok], hi[ok]), args=(np.flatnonzero(ok),),
-                        tolerances={"xatol": W_TOL, "xrtol": 1e-13})
-        W[ok] = res.x
-        converged[ok] = res.success
-    return W, converged
+        root = find_root(f, lo[ok], hi[ok], args=(np.flatnonzero(ok),), f_lo=f_lo[ok],
+                         f_hi=f_hi[ok], xatol=W_TOL, xrtol=W_RTOL)
+        W[ok], converged[ok] = root.x, root.converged
+        evaluations[ok] += root.evaluations
+    return (W, converged, evaluations) if full_output else (W, converged)
 
 
 def sweep(
