@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad
-from scipy.special import ellipe, ellipk
+from scipy.special import ellipe, ellipk, lambertw
 
 from vpswim.asymptotics import (
     A_FZ,
@@ -136,6 +136,18 @@ def test_low_amplitude_plastic_speed_solves_3_11_and_reverses_below_1e_minus_7()
     # §3.2: the sinusoidal swimmer reverses only for a < 1e-7
     assert low_amplitude_plastic_speed(make_waveform("sine", 1e-7)) > 0
     assert low_amplitude_plastic_speed(make_waveform("sine", 1e-9)) < 0
+
+
+def test_low_amplitude_plastic_speed_is_the_lambert_w_branch():
+    # t = -W_{-1}(-K e^-B) of (3.11), here by scipy's Lambert W as the reference
+    c = 4 * np.pi**2  # |X_1''(1/4)| of the sinusoid
+    K = c * (FX_PLASTIC - A_FZ / 2) / A_FZ
+    for a in (1e-6, 1e-3, 0.02):
+        w = make_waveform("sine", a)
+        t = -lambertw(-K * math.exp(-J_integral(w) - math.log(c / a)), -1).real
+        assert low_amplitude_plastic_speed(w) == pytest.approx(a**2 * (K / t - Q2(w)),
+                                                               rel=1e-13)
+    assert math.isnan(low_amplitude_plastic_speed(make_waveform("sine", 0.12)))
 
 
 def test_burrowing_I_closed_form():

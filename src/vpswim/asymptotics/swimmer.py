@@ -11,12 +11,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipk, lambertw
 
 from vpswim._checks import ParameterError
 from vpswim.asymptotics.cylinder import A_FZ, BETA_WINDOW, FX_PLASTIC, alpha_n
 from vpswim.kinematics import arclength, period_integral, quarter_period_rule, slope_angle
+from vpswim.roots import find_root
 from vpswim.waveforms import Waveform, shape, with_amplitude
 
 
@@ -41,6 +40,8 @@ def hancock_speed(a: float) -> float:
     int (1 + 8 pi^2 a^2 cos^2)/sqrt(1 + 4 pi^2 a^2 cos^2) = (2/pi) (2 E(m) - K(m)),
     so W_s = 1 - E / (2E - K) (~ 2 pi^2 a^2 for a << 1).
     """
+    from scipy.special import ellipe, ellipk
+
     m = -((2.0 * math.pi * a) ** 2)
     E, K = ellipe(m), ellipk(m)
     return float(1.0 - E / (2.0 * E - K))
@@ -101,7 +102,8 @@ def low_amplitude_plastic_speed(
     With y = Q_2 + W_2 and c = |X_1''(1/4)|, (3.11) reads
     y (J + log(c / (a y))) = K, K = c (f_x - A/2) / A. Writing t = K / y gives
     t e^-t = K e^-B with B = J + log(c/a); the branch y -> 0 as a -> 0 is
-    t = -W_{-1}(-K e^-B) (Lambert W). NaN if (3.11) has no root (a too large).
+    t = -W_{-1}(-K e^-B) (Lambert W), the root t >= 1 of t - log t = B - log K,
+    found in [1, 2 (B - log K)]. NaN if (3.11) has no root (a too large).
 
     Parameters
     ----------
@@ -112,12 +114,14 @@ def low_amplitude_plastic_speed(
     """
     a = waveform.amplitude
     *_, c = _monotone_quarter(waveform)
+    if not f_x > 0.5 * A:
+        raise ParameterError(f"f_x must exceed A/2 for (3.11); got f_x = {f_x:g}, A = {A:g}")
     K = c * (f_x - 0.5 * A) / A
     B = J_integral(waveform) + math.log(c / a)
-    arg = -K * math.exp(-B)
-    if arg < -1.0 / math.e:
+    rhs = B - math.log(K)
+    if rhs < 1.0:  # -K e^-B < -1/e: beyond the branch point of W_{-1}
         return math.nan
-    t = -lambertw(arg, -1).real
+    t = float(find_root(lambda t: t - np.log(t) - rhs, 1.0, 2.0 * rhs).x)
     return a**2 * (K / t - Q2(waveform))
 
 
@@ -169,8 +173,8 @@ def burrowing_threshold(waveform: Waveform, beta: float = BETA_WINDOW) -> float:
 
     The waveform's own amplitude is ignored; a* ~ 0.12 for the sinusoid.
     """
-    return float(brentq(lambda a: _window_margin(with_amplitude(waveform, a), beta),
-                        1e-4, 10.0, xtol=1e-12))
+    margin = np.vectorize(lambda a: _window_margin(with_amplitude(waveform, a), beta))
+    return float(find_root(margin, 1e-4, 10.0, xatol=1e-12).x)
 
 
 def plastic_power_low_amplitude(a: float, B_s: float, f_x: float = FX_PLASTIC) -> float:
