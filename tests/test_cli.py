@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import subprocess
 import sys
 
@@ -77,6 +78,25 @@ def test_python_m_vpswim_no_traceback():
                           capture_output=True, text=True, check=False)
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr and "--a" in proc.stderr
+
+
+def test_swim_on_the_default_table_imports_neither_scipy_nor_xarray(tmp_path):
+    # the swim path needs numpy and netCDF4 only (benchmarks/startup.py times the gain)
+    from synthetic import synthetic_table
+
+    from vpswim.io import write_netcdf_atomic
+
+    table = write_netcdf_atomic(synthetic_table(n_values=(1.0,)), tmp_path / "table.nc")
+    code = ("import sys; from vpswim.cli import main; "
+            "status = [main(['swim', '--a', a, '--n', '1', '--Bs', '1000', '--json']) "
+            "for a in ('0.12', '0.001')]; "
+            "print(status, sorted({m.split('.')[0] for m in sys.modules} "
+            "& {'scipy', 'xarray', 'pandas'}))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=False, env={**os.environ, "VPSWIM_SHIPPED_TABLE": str(table)})
+    *results, modules = proc.stdout.strip().splitlines()
+    assert modules == "[0, 0] []", proc.stderr
+    assert math.isfinite(json.loads(results[1])["W_s_low_amplitude"])  # (3.11) was solved
 
 
 # --------------------------------------------------------------------------- every argument

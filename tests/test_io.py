@@ -16,7 +16,13 @@ import xarray as xr
 
 import vpswim
 from vpswim import ParameterError
-from vpswim.io import _git_hash, provenance, read_netcdf, write_netcdf_atomic
+from vpswim.io import (
+    _git_hash,
+    provenance,
+    read_netcdf,
+    read_netcdf_variables,
+    write_netcdf_atomic,
+)
 
 
 def _dataset(value: float) -> xr.Dataset:
@@ -98,14 +104,29 @@ def test_sigkill_mid_write_leaves_old_file_intact(tmp_path):
     assert all(re.fullmatch(r"\.a\.nc\..*\.tmp", f) for f in leftovers)
 
 
-def test_read_missing_or_unreadable_raises_parameter_error(tmp_path):
+@pytest.mark.parametrize("read", [read_netcdf, read_netcdf_variables])
+def test_read_missing_or_unreadable_raises_parameter_error(tmp_path, read):
     with pytest.raises(ParameterError, match="does not exist"):
-        read_netcdf(tmp_path / "nope.nc")
+        read(tmp_path / "nope.nc")
     bad = tmp_path / "bad.nc"
     bad.write_text("not a netcdf file")
     with pytest.raises(ParameterError, match="unreadable") as info:
-        read_netcdf(bad)
+        read(bad)
     assert "\n" not in str(info.value)
+
+
+def test_variables_without_xarray_are_xarrays_values(tmp_path):
+    ds = xr.Dataset({"x": (("i", "j"), np.array([[1.5, np.nan], [np.nan, -2.0]])),
+                     "flag": (("i",), np.array([1, 0], dtype=np.int8)),
+                     "scaled": (("j",), np.array([0.25, np.nan]))}, coords={"i": [3.0, 4.0]})
+    ds["scaled"].encoding.update(dtype="int16", scale_factor=0.25, _FillValue=-1)
+    path = write_netcdf_atomic(ds, tmp_path / "v.nc")
+    via_xarray, plain = read_netcdf(path), read_netcdf_variables(path)
+    assert set(plain.variables) == set(via_xarray.variables) == {"x", "flag", "scaled", "i"}
+    for name, var in via_xarray.variables.items():
+        assert plain[name].dims == var.dims
+        assert plain[name].values.dtype == var.values.dtype
+        np.testing.assert_array_equal(plain[name].values, var.values)
 
 
 def test_provenance_fields():

@@ -1,5 +1,9 @@
 """NetCDF input/output that survives crashes, and provenance attributes.
 
+NetCDF files are read into xarray Datasets (:func:`read_netcdf`), or, where only arrays
+are needed and xarray's import would dominate the run (the swimmer's force table), into
+plain :class:`Variables` (:func:`read_netcdf_variables`, with netCDF4).
+
 Every file the package or the workflow writes goes through :func:`atomic_path`
 (NetCDF: :func:`write_netcdf_atomic`, text: :func:`write_text_atomic`, figures:
 :func:`vpswim.figures.save`): the data are written to a hidden temporary file in
@@ -18,14 +22,21 @@ import os
 import shutil
 import subprocess
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from datetime import UTC, datetime
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING, TypeVar
 
-import xarray as xr
+import numpy as np
 
 from vpswim._checks import ParameterError
+
+if TYPE_CHECKING:
+    import xarray as xr
+
+T = TypeVar("T")
 
 
 @contextlib.contextmanager
@@ -104,12 +115,72 @@ def read_netcdf(path: str | os.PathLike) -> xr.Dataset:
     ParameterError
         If the file is missing or is not a readable NetCDF file (one line).
     """
+    import xarray as xr
+
+    def load(p: Path) -> xr.Dataset:
+        with xr.open_dataset(p) as ds:
+            return ds.load()
+
+    return _read(path, load)
+
+
+@dataclass(frozen=True)
+class Variable:
+    """A NetCDF variable's dimension names and values."""
+
+    dims: tuple[str, ...]
+    values: np.ndarray
+
+
+@dataclass(frozen=True)
+class Variables:
+    """The variables of a NetCDF file, read without xarray.
+
+    What :class:`vpswim.table.ForceTable` and :func:`vpswim.table.validate_table` read of a
+    Dataset: ``ds.variables[name]`` and ``ds[name]``, each with ``dims`` and ``values``.
+    """
+
+    variables: dict[str, Variable]
+
+    def __getitem__(self, name: str) -> Variable:
+        return self.variables[name]
+
+
+def read_netcdf_variables(path: str | os.PathLike) -> Variables:
+    """Read every variable of a NetCDF file with netCDF4 (not its attributes).
+
+    netCDF4 applies scale factors and offsets and masks fill values, which become NaN (in
+    a float array), as they do in :func:`read_netcdf`.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`read_netcdf`.
+    """
+    import netCDF4
+
+    def load(p: Path) -> Variables:
+        with netCDF4.Dataset(p) as nc:
+            return Variables({name: Variable(tuple(var.dimensions), _decoded(var[...]))
+                              for name, var in nc.variables.items()})
+
+    return _read(path, load)
+
+
+def _decoded(data: np.ndarray) -> np.ndarray:
+    """netCDF4's values of a variable with its masked (fill) entries as NaN."""
+    if not np.ma.is_masked(data):
+        return np.ma.getdata(data)
+    return np.ma.filled(data.astype(float), np.nan)
+
+
+def _read(path: str | os.PathLike, load: Callable[[Path], T]) -> T:
+    """``load(path)``, its failures as one-line :class:`ParameterError` messages."""
     path = Path(path)
     if not path.is_file():
         raise ParameterError(f"NetCDF file {str(path)!r} does not exist")
     try:
-        with xr.open_dataset(path) as ds:
-            return ds.load()
+        return load(path)
     except Exception as exc:  # netCDF4/HDF5 raise assorted types for corrupt files
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise ParameterError(f"NetCDF file {str(path)!r} is unreadable: {reason}") from None

@@ -15,13 +15,16 @@ import json
 import os
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from vpswim._checks import ParameterError
 from vpswim.asymptotics.cylinder import BETA_WINDOW, window_coordinate
 from vpswim.table import ForceTable, TableError, validate_table
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 #: Where the shipped table lives inside the package.
 SHIPPED = Path(__file__).resolve().parent / "data" / "table.nc"
@@ -72,8 +75,9 @@ def load_shipped() -> xr.Dataset:
 
 
 def default_table() -> ForceTable:
-    """The force law of the shipped table (:class:`vpswim.table.ForceTable`)."""
-    return ForceTable(load_shipped())
+    """The force law of the shipped table (:class:`vpswim.table.ForceTable`), read without
+    xarray (:meth:`~vpswim.table.ForceTable.from_netcdf`)."""
+    return ForceTable.from_netcdf(require_shipped())
 
 
 def solver_resolution(ds: xr.Dataset) -> str | int:

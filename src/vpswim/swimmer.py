@@ -11,12 +11,10 @@ from __future__ import annotations
 import json
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import xarray as xr
 from numpy.typing import ArrayLike
-from tqdm.auto import tqdm
 
 from vpswim._checks import ParameterError, require_range
 from vpswim.forcelaw import ForceLaw, extend
@@ -31,6 +29,9 @@ from vpswim.kinematics import (
 )
 from vpswim.roots import find_root
 from vpswim.waveforms import Waveform, make_waveform, waveform_params
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 #: Segment speeds are floored here so that Bi = B_s / V^n stays finite (V^n F stays bounded).
 V_FLOOR = 1e-30
@@ -270,6 +271,9 @@ def sweep(
     xarray.Dataset
         ``W_s``, ``P``, ``eta``, ``converged`` on (n, B_s, a) and ``Q`` on (a).
     """
+    import xarray as xr
+    from tqdm.auto import tqdm
+
     params = dict(waveform_params or {})
     a = np.atleast_1d(np.asarray(a_values, dtype=float))
     n_grid = np.asarray([require_range("n", x, 0.0, lo_open=True) for x in n_values])

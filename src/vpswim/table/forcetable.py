@@ -4,9 +4,9 @@ log Bi, along the reorientation window) and extrapolates in Bi by the limits of 
 from __future__ import annotations
 
 import warnings
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from vpswim._checks import ParameterError
 from vpswim.asymptotics.cylinder import window_coordinate
@@ -19,6 +19,11 @@ from vpswim.table.interpolate import (
     stencil_steps,
 )
 from vpswim.table.schema import GRID, TableError, format_point, validate_table
+
+if TYPE_CHECKING:
+    import xarray as xr
+
+    from vpswim.io import Variables
 
 #: Saturation scale of the window model beyond Bi_max: delta_f ~ atan(s/2) (figure 8) levels
 #: off near pi/3 (A.3) at s = 2 tan(pi/3).
@@ -61,14 +66,16 @@ class ForceTable:
     Parameters
     ----------
     ds
-        A table in the schema of :func:`validate_table`.
+        A table in the schema of :func:`validate_table`: a Dataset, or the
+        :class:`vpswim.io.Variables` of a table file (:meth:`from_netcdf`).
     mask_unconverged
         If False (default) a point with ``converged == 0`` raises
         :class:`TableError`. If True such points are dropped and their values
         re-interpolated along delta from the converged neighbours (with a warning).
     """
 
-    def __init__(self, ds: xr.Dataset, *, mask_unconverged: bool = False) -> None:
+    def __init__(self, ds: xr.Dataset | Variables, *, mask_unconverged: bool = False
+                 ) -> None:
         validate_table(ds)
         self.ds = ds
         self.n_values = np.asarray(ds["n"].values, float)
@@ -103,10 +110,11 @@ class ForceTable:
 
     @classmethod
     def from_netcdf(cls, path, *, mask_unconverged: bool = False) -> ForceTable:
-        """Read a table with :func:`vpswim.io.read_netcdf` (ParameterError if unreadable)."""
-        from vpswim.io import read_netcdf
+        """Read a table with :func:`vpswim.io.read_netcdf_variables` (no xarray;
+        ParameterError if unreadable)."""
+        from vpswim.io import read_netcdf_variables
 
-        return cls(read_netcdf(path), mask_unconverged=mask_unconverged)
+        return cls(read_netcdf_variables(path), mask_unconverged=mask_unconverged)
 
     # ----------------------------------------------------------------- public evaluation
 

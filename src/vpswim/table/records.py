@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from vpswim.cylinder.solution import CylinderSolution
 from vpswim.io import provenance
@@ -21,6 +21,9 @@ from vpswim.table.schema import (
     make_table,
     validate_table,
 )
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 
 def point_record(sol: CylinderSolution) -> xr.Dataset:
@@ -62,6 +65,8 @@ def fields_record(sol: CylinderSolution) -> xr.Dataset:
     :class:`~vpswim.cylinder.solution.CylinderSolution`; attributes n, Bi, delta, Fx,
     Fz, D, energy_gap, converged (0/1), method, reason and provenance.
     """
+    import xarray as xr
+
     data = {k: (dims, np.asarray(getattr(sol, k), float))
             for k, (dims, _, _) in FIELDS_SCHEMA.items()
             if k not in ("r", "theta", "theta_y", "r_yield")}

@@ -8,12 +8,17 @@ with the solver's evidence of convergence and the outer yield radius r_y(theta) 
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from vpswim._checks import ParameterError
 from vpswim.cylinder.yield_surface import THETA_TABLE as THETA_Y  # theta = 0 is +x
+
+if TYPE_CHECKING:
+    import xarray as xr
+
+    from vpswim.io import Variables
 
 GRID = ("n", "Bi", "delta")
 #: name -> (dims, long_name, units): the schema of docs/architecture.md.
@@ -65,6 +70,8 @@ def make_table(
     ``Fx_error``, ``Fz_error`` default to NaN (no estimate). ``attrs`` are added
     to the global attributes ``title`` and ``Conventions``.
     """
+    import xarray as xr
+
     coords = {"n": np.asarray(n, float), "Bi": np.asarray(Bi, float),
               "delta": np.asarray(delta, float), "theta": THETA_Y}
     values = {"Fx": Fx, "Fz": Fz, "D": D, "energy_gap": energy_gap, "converged": converged,
@@ -102,8 +109,10 @@ def format_point(key: tuple[float, float, float]) -> str:
     return "(" + ", ".join(f"{x:.10g}" for x in key) + ")"
 
 
-def validate_table(ds: xr.Dataset) -> None:
+def validate_table(ds: xr.Dataset | Variables) -> None:
     """Check ``ds`` against the schema; raise :class:`TableError` with a one-line message.
+
+    ``ds`` is a Dataset or the :class:`vpswim.io.Variables` of a table file.
 
     Checks every variable of :data:`SCHEMA` is present with its dims, the
     coordinates are strictly ascending, n > 0, Bi > 0, 0 <= delta <= pi/2 and
