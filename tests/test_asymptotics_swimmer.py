@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad
-from scipy.special import ellipe, ellipk
+from scipy.special import ellipe, ellipk, lambertw
 
 from vpswim.asymptotics import (
     A_FZ,
@@ -28,7 +28,7 @@ from vpswim.asymptotics import (
     window_coordinate,
 )
 from vpswim.kinematics import arclength
-from vpswim.swimmer import swim
+from vpswim.swimmer import W_TOL, swim
 from vpswim.waveforms import make_waveform, with_amplitude
 
 SINE = make_waveform("sine", 0.1)
@@ -101,13 +101,15 @@ def test_J_against_its_definition_3_12(name, params):
 @pytest.mark.parametrize("name, params", [("sine", {}), ("square", {"sharpness": 2.0})])
 def test_low_amplitude_plastic_speed_against_the_full_swimmer(name, params):
     # The full solve with the plastic law (3.6)-(3.7) must approach (3.11) as a -> 0;
-    # W_s and P do not depend on n or B_s for F proportional to Bi.
+    # W_s and P do not depend on n or B_s for F proportional to Bi. The error counted is
+    # the part beyond the root finder's absolute tolerance W_TOL, which at a = 1e-5
+    # (W_s ~ 6e-10) is 2e-5 of W_s, more than the error of (3.11) there.
     errors = []
     for a in (1e-5, 1e-4, 1e-3):
         w = make_waveform(name, a, **params)
         r = swim(w, 1.0, 2.0, plastic_law)
-        W2 = low_amplitude_plastic_speed(w) / a**2
-        errors.append(abs(r.W_s / a**2 - W2) / abs(W2))
+        W = low_amplitude_plastic_speed(w)
+        errors.append(max(abs(r.W_s - W) - W_TOL, 0.0) / abs(W))
         assert r.P == pytest.approx(plastic_power_low_amplitude(a, 2.0), rel=10 * a)
     assert errors[0] < errors[1] < errors[2] < 1e-3
     assert errors[0] < 1e-6
@@ -134,6 +136,18 @@ def test_low_amplitude_plastic_speed_solves_3_11_and_reverses_below_1e_minus_7()
     # §3.2: the sinusoidal swimmer reverses only for a < 1e-7
     assert low_amplitude_plastic_speed(make_waveform("sine", 1e-7)) > 0
     assert low_amplitude_plastic_speed(make_waveform("sine", 1e-9)) < 0
+
+
+def test_low_amplitude_plastic_speed_is_the_lambert_w_branch():
+    # t = -W_{-1}(-K e^-B) of (3.11), here by scipy's Lambert W as the reference
+    c = 4 * np.pi**2  # |X_1''(1/4)| of the sinusoid
+    K = c * (FX_PLASTIC - A_FZ / 2) / A_FZ
+    for a in (1e-6, 1e-3, 0.02):
+        w = make_waveform("sine", a)
+        t = -lambertw(-K * math.exp(-J_integral(w) - math.log(c / a)), -1).real
+        assert low_amplitude_plastic_speed(w) == pytest.approx(a**2 * (K / t - Q2(w)),
+                                                               rel=1e-13)
+    assert math.isnan(low_amplitude_plastic_speed(make_waveform("sine", 0.12)))
 
 
 def test_burrowing_I_closed_form():
