@@ -5,7 +5,8 @@ table=shipped` takes, and where the time goes.
 
 Clones the repository's committed HEAD into a scratch folder, makes a venv there with
 ``--system-site-packages`` (the dependencies already installed, as on a machine that has
-them), installs vpswim into it (editable) and runs the quick path, timing each step: wall
+them), installs vpswim into it (editable) and runs the quick path with the venv's Python (checked
+to import the clone's vpswim), timing each step: wall
 seconds and the CPU seconds of its processes. Then it reads the run's Snakemake log (jobs and
 job-seconds per rule: start to finish as Snakemake logs them, to the second) and the optimise
 jobs' logs (how many copied a shipped optimum, :mod:`vpswim.optima`). The goal is 180 s on
@@ -80,13 +81,15 @@ def main() -> None:
         subprocess.run(["python", "-m", "venv", "--system-site-packages", str(work / "venv")],
                        check=True)
         py = str(work / "venv" / "bin" / "python")
-        steps = {
-            "pip install -e .": timed([py, "-m", "pip", "install", "-q", "-e", "."],
-                                      clone, work / "pip.log"),
-            "snakemake --config table=shipped": timed(
-                [str(work / "venv" / "bin" / "snakemake"), f"-j{args.cores}", "--config",
-                 "table=shipped"], clone, work / "snakemake.log"),
-        }
+        steps = {"pip install -e .": timed([py, "-m", "pip", "install", "-q", "-e", "."],
+                                           clone, work / "pip.log")}
+        used = subprocess.run([py, "-c", "import vpswim; print(vpswim.__file__)"], cwd=work,
+                              check=True, capture_output=True, text=True).stdout.strip()
+        if not Path(used).is_relative_to(clone):
+            raise SystemExit(f"the venv imports vpswim from {used}, not from the clone")
+        steps["snakemake --config table=shipped"] = timed(
+            [py, "-m", "snakemake", f"-j{args.cores}", "--config", "table=shipped"],
+            clone, work / "snakemake.log")
         total = sum(s["wall_s"] for s in steps.values())
         logs = sorted((clone / ".snakemake" / "log").glob("*.snakemake.log"))
         rules = rule_times(logs[-1])
