@@ -58,21 +58,18 @@ def test_shipped_optima_are_current(table):
         assert key["table_fingerprint"] == fingerprint, path.name
 
 
-def test_shipped_optima_cover_the_default_config(table):
-    """Every optimise job of config.yaml finds its shipped optimum (so the quick path
-    computes none of them), and nothing else is shipped."""
-    config = check_config(read_config_file(ROOT / "config.yaml"))
-    opt = config["optimise"]
-    fingerprint = optima.table_fingerprint(table)
-    found = set()
-    for n in opt["n"]:
-        for B_s in opt["B_s"]:
-            key = optima.job_key(n, B_s, opt["modes"], opt["min_curvature_radius"],
-                                 opt["wavelength_over_radius"], fingerprint)
-            path = optima.find(key)
-            assert path is not None, (n, B_s)
-            found.add(path)
-    assert found == set(FILES)
+def test_shipped_optima_cover_the_default_config():
+    """Every optimise job of config.yaml finds its shipped optimum over the shipped table
+    (so the quick path searches none), and nothing else is shipped."""
+    from vpswim.shipped import shipped_path
+
+    opt = check_config(read_config_file(ROOT / "config.yaml"))["optimise"]
+    cases = {(n, B_s): {**opt, "n": n, "B_s": B_s} for n in opt["n"] for B_s in opt["B_s"]}
+    found = optima.shipped_jobs(cases, shipped_path())
+    assert set(found) == set(cases)
+    assert sorted(found.values()) == FILES
+    for (n, B_s), path in found.items():
+        assert optima.key_of(_record(path).attrs)["n"] == n and _record(path).attrs["B_s"] == B_s
 
 
 def test_each_shipped_efficiency_is_true_of_its_gait(law):

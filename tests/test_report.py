@@ -24,6 +24,7 @@ import yaml
 from synthetic import synthetic_table
 from workflow_copy import copy_workflow
 
+from vpswim import optima
 from vpswim.htmlreport import CATEGORY
 from vpswim.io import read_netcdf, write_netcdf_atomic
 from vpswim.workflow import grids as wc
@@ -81,6 +82,27 @@ def test_quick_path_solves_nothing_and_uses_the_shipped_table(quick):
     assert used.equals(shipped)
     for target in [*wc.figure_targets(COARSE), "results/validation.md"]:
         assert (workdir / target).is_file(), target
+
+
+def test_quick_path_copies_an_optimum_shipped_with_its_key(quick, tmp_path):
+    """The run's optimise job records its key (the synthetic table's fingerprint, this
+    optimiser's revision); shipped, it is copied by the next run, not searched again; the
+    package's own optima (another table) are not taken."""
+    workdir, shipped_table = quick["workdir"], read_netcdf(quick["table"])
+    made = sorted((workdir / "results" / "optimise").glob("*.nc"))
+    assert made
+    for path in made:
+        key = optima.key_of(read_netcdf(path).attrs)
+        assert key["table_fingerprint"] == optima.table_fingerprint(shipped_table), path
+        assert key["optimiser_revision"] == optima.optimiser_revision(), path
+    optima.ship(workdir / "results" / "optimise", shipped_table, tmp_path / "optima")
+    targets = [str(p.relative_to(workdir)) for p in made]
+    for folder, rule in ((tmp_path / "optima", "optimise_shipped"), (None, "optimise")):
+        env = {**quick["env"], **({"VPSWIM_SHIPPED_OPTIMA": str(folder)} if folder else {})}
+        run = _snakemake(workdir, "-n", *QUICK, "--forcerun", *targets, "--", *targets, env=env)
+        assert run.returncode == 0, run.stderr[-4000:]
+        jobs = re.findall(r"^(?:local)?rule (\w+):", run.stdout + run.stderr, re.M)
+        assert jobs == [rule] * len(made), (folder, jobs)
 
 
 def test_quick_path_without_a_shipped_table_fails_naming_the_key(quick, tmp_path):

@@ -93,11 +93,33 @@ def shipped_folder() -> Path:
 
 def find(key: Mapping, folder: str | os.PathLike | None = None) -> Path | None:
     """The shipped optimum file whose key equals ``key`` (None if there is none)."""
+    return next((path for path, k in _shipped_keys(folder).items() if k == dict(key)), None)
+
+
+def shipped_jobs(cases: Mapping[str, Mapping], table_path: str | os.PathLike,
+                 folder: str | os.PathLike | None = None) -> dict[str, Path]:
+    """The jobs among ``cases`` (job name -> its settings ``n``, ``B_s``, ``modes``,
+    ``min_curvature_radius``, ``wavelength_over_radius``, as the config's ``optimise:``
+    section names them) whose shipped optimum over the table at ``table_path`` has their
+    key; job name -> that file."""
+    from vpswim.io import read_netcdf_variables
+
+    fingerprint = table_fingerprint(read_netcdf_variables(table_path))
+    shipped = {tuple(sorted(k.items())): path for path, k in _shipped_keys(folder).items()}
+    out = {}
+    for name, c in cases.items():
+        key = job_key(c["n"], c["B_s"], c["modes"], c["min_curvature_radius"],
+                      c["wavelength_over_radius"], fingerprint)
+        if (path := shipped.get(tuple(sorted(key.items())))) is not None:
+            out[name] = path
+    return out
+
+
+def _shipped_keys(folder: str | os.PathLike | None) -> dict[Path, dict]:
+    """The key of every optimum file in ``folder`` (default :func:`shipped_folder`)."""
     folder = Path(folder) if folder is not None else shipped_folder()
-    for path in sorted(folder.glob("*.nc")) if folder.is_dir() else ():
-        if key_of(_attrs(path)) == dict(key):
-            return path
-    return None
+    paths = sorted(folder.glob("*.nc")) if folder.is_dir() else []
+    return {p: k for p in paths if (k := key_of(_attrs(p))) is not None}
 
 
 def ship(source: str | os.PathLike, table, dest: str | os.PathLike | None = None

@@ -1,5 +1,9 @@
 # The most efficient gait per (n, B_s) (vpswim.optimise) and figure 10; appends its targets.
+# With `table: shipped`, a job whose shipped optimum has its key (vpswim.optima: the job's
+# settings, the shipped table's values, the optimiser's source) copies that file, in
+# Snakemake's own process; every other job searches (rule optimise).
 
+from vpswim import optima
 from vpswim._checks import ParameterError
 
 
@@ -16,8 +20,34 @@ if config["force_law"] == "newtonian" and {n for n, _ in OPTIMISE.values()} - {1
                          f"{config['optimise']['n']}")
 
 
+
+
+def optimise_case(name):
+    """The settings of optimise job ``name``: its (n, B_s), the force law, the optimise keys."""
+    return {"n": OPTIMISE[name][0], "B_s": OPTIMISE[name][1], "force_law": config["force_law"],
+            **{k: v for k, v in config["optimise"].items() if k not in ("n", "B_s")}}
+
+
+SHIPPED_OPTIMA = (optima.shipped_jobs({k: optimise_case(k) for k in OPTIMISE}, SHIPPED)
+                  if config["table"] == "shipped" and config["force_law"] == "table" else {})
+
+
 localrules:
     figure10,
+    optimise_shipped,
+
+
+rule optimise_shipped:
+    input:
+        lambda w: str(SHIPPED_OPTIMA[w.name]),
+    output:
+        "results/optimise/{name}.nc",
+    log:
+        "logs/optimise/{name}.log",  # (nothing to log: Snakemake's own log names the copy)
+    wildcard_constraints:
+        name="|".join(map(re.escape, SHIPPED_OPTIMA)) or "$^",
+    run:
+        copy_atomic(input[0], output[0])
 
 
 rule optimise:
@@ -28,14 +58,12 @@ rule optimise:
     log:
         "logs/optimise/{name}.log",
     params:
-        case=lambda w: {"n": OPTIMISE[w.name][0], "B_s": OPTIMISE[w.name][1],
-                        "force_law": config["force_law"],
-                        **{k: v for k, v in config["optimise"].items() if k not in ("n", "B_s")}},
+        case=lambda w: optimise_case(w.name),
     benchmark:
         "results/benchmarks/optimise/{name}.tsv"
     threads: 1
     wildcard_constraints:
-        name="|".join(map(re.escape, OPTIMISE)) or "$^",
+        name="|".join(map(re.escape, set(OPTIMISE) - set(SHIPPED_OPTIMA))) or "$^",
     script:
         "../scripts/optimise.py"
 

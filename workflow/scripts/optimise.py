@@ -1,14 +1,14 @@
 """Rule optimise: the most efficient gait at one (n, B_s) -> results/optimise/<name>.nc.
 
-A shipped optimum with this job's key (settings, table values, optimiser code: vpswim.optima)
-is this job's result and is copied; otherwise the gait is searched for.
+The file records the job's key (vpswim.optima), so that a run over the shipped table can be
+shipped with ``vpswim optima ship``.
 """
 
 import logging
 from typing import TYPE_CHECKING
 
 from vpswim import optima
-from vpswim.io import copy_atomic, read_netcdf, write_netcdf_atomic
+from vpswim.io import read_netcdf, write_netcdf_atomic
 from vpswim.optimise import optimise, optimum_record
 from vpswim.workflow.laws import job_force_law
 
@@ -19,24 +19,17 @@ logging.basicConfig(filename=snakemake.log[0], level=logging.INFO,
                     format="%(asctime)s %(levelname)s %(name)s: %(message)s")
 case = snakemake.params.case
 law, label = job_force_law(case["force_law"], snakemake.input)
+logging.info("optimise %s: n = %g, B_s = %g, force law %s", snakemake.wildcards.name,
+             case["n"], case["B_s"], label)
+opt = optimise(case["n"], case["B_s"], law, modes=case["modes"],
+               rho=case["min_curvature_radius"],
+               wavelength_over_radius=case["wavelength_over_radius"], progress=logging.info)
+logging.info("eta = %.6f (a = %.4f, margin over the paper's gaits %+.4f), %d solves, %.1f s, "
+             "converged %s, spread %.2e", opt.eta, opt.a, opt.margin, opt.solves, opt.seconds,
+             opt.converged, opt.spread)
 fingerprint = ("newtonian" if case["force_law"] == "newtonian"
                else optima.table_fingerprint(read_netcdf(snakemake.input[0])))
-key = optima.job_key(case["n"], case["B_s"], case["modes"], case["min_curvature_radius"],
-                     case["wavelength_over_radius"], fingerprint)
-shipped = optima.find(key)
-if shipped is not None:
-    logging.info("optimise %s: the shipped optimum %s has this job's key %s; copied",
-                 snakemake.wildcards.name, shipped, key)
-    copy_atomic(shipped, snakemake.output[0])
-else:
-    logging.info("optimise %s: n = %g, B_s = %g, force law %s", snakemake.wildcards.name,
-                 case["n"], case["B_s"], label)
-    opt = optimise(case["n"], case["B_s"], law, modes=case["modes"],
-                   rho=case["min_curvature_radius"],
-                   wavelength_over_radius=case["wavelength_over_radius"], progress=logging.info)
-    logging.info("eta = %.6f (a = %.4f, margin over the paper's gaits %+.4f), %d solves, "
-                 "%.1f s, converged %s, spread %.2e", opt.eta, opt.a, opt.margin, opt.solves,
-                 opt.seconds, opt.converged, opt.spread)
-    record = optimum_record(opt, force_law=label, config=case)
-    record.attrs.update({k: key[k] for k in optima.REVISION_ATTRS})
-    write_netcdf_atomic(record, snakemake.output[0])
+record = optimum_record(opt, force_law=label, config=case)
+record.attrs.update({"table_fingerprint": fingerprint,
+                     "optimiser_revision": optima.optimiser_revision()})
+write_netcdf_atomic(record, snakemake.output[0])
