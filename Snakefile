@@ -17,7 +17,6 @@ from snakemake.utils import min_version, validate
 
 from vpswim._checks import ParameterError
 from vpswim.figures import FIGURES
-from vpswim.io import copy_atomic
 from vpswim.workflow import grids
 from vpswim.workflow.config import SCHEMA_PATH, check_config, read_config_file
 from vpswim.workflow.heal import set_aside_bad_rows, set_aside_damaged
@@ -83,6 +82,12 @@ localrules:
     validation,
 
 
+# A copy through vpswim.io.copy_atomic in a short Python process (a `run:` block would be
+# spawned as a whole Snakemake process that parses this file again: seconds per job).
+COPY_ATOMIC = (f'"{sys.executable}" -c "import sys; from vpswim.io import copy_atomic; '
+               'copy_atomic(*sys.argv[1:])" {input:q} {output:q}')
+
+
 include: "workflow/rules/table.smk"
 include: "workflow/rules/swimmer.smk"
 include: "workflow/rules/figures.smk"
@@ -103,8 +108,8 @@ rule publish:
         "logs/publish/{product}.log",  # (nothing to log: Snakemake's own log names the copy)
     wildcard_constraints:
         product=r"table\.nc|sweeps/[^/]+\.nc",
-    run:
-        copy_atomic(input[0], output[0])
+    shell:
+        COPY_ATOMIC
 
 
 rule all:

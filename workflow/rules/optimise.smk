@@ -20,15 +20,11 @@ if config["force_law"] == "newtonian" and {n for n, _ in OPTIMISE.values()} - {1
                          f"{config['optimise']['n']}")
 
 
-
-
-def optimise_case(name):
-    """The settings of optimise job ``name``: its (n, B_s), the force law, the optimise keys."""
-    return {"n": OPTIMISE[name][0], "B_s": OPTIMISE[name][1], "force_law": config["force_law"],
-            **{k: v for k, v in config["optimise"].items() if k not in ("n", "B_s")}}
-
-
-SHIPPED_OPTIMA = (optima.shipped_jobs({k: optimise_case(k) for k in OPTIMISE}, SHIPPED)
+# The settings of each job: its (n, B_s), the force law and the other optimise keys.
+CASES = {name: {"n": n, "B_s": B, "force_law": config["force_law"],
+                **{k: v for k, v in config["optimise"].items() if k not in ("n", "B_s")}}
+         for name, (n, B) in OPTIMISE.items()}
+SHIPPED_OPTIMA = (optima.shipped_jobs(CASES, SHIPPED)
                   if config["table"] == "shipped" and config["force_law"] == "table" else {})
 
 
@@ -46,8 +42,8 @@ rule optimise_shipped:
         "logs/optimise/{name}.log",  # (nothing to log: Snakemake's own log names the copy)
     wildcard_constraints:
         name="|".join(map(re.escape, SHIPPED_OPTIMA)) or "$^",
-    run:
-        copy_atomic(input[0], output[0])
+    shell:
+        COPY_ATOMIC
 
 
 rule optimise:
@@ -58,7 +54,7 @@ rule optimise:
     log:
         "logs/optimise/{name}.log",
     params:
-        case=lambda w: optimise_case(w.name),
+        case=lambda w: CASES[w.name],
     benchmark:
         "results/benchmarks/optimise/{name}.tsv"
     threads: 1
