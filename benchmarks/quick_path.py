@@ -5,12 +5,13 @@ table=shipped` takes, and where the time goes.
 
 Clones the repository's committed HEAD into a scratch folder, makes a venv there with
 ``--system-site-packages`` (the dependencies already installed, as on a machine that has
-them), installs vpswim into it (editable) and runs the quick path with the venv's Python (checked
-to import the clone's vpswim), timing each step: wall
-seconds and the CPU seconds of its processes. Then it reads the run's Snakemake log (jobs and
-job-seconds per rule: start to finish as Snakemake logs them, to the second) and the optimise
-jobs' logs (how many copied a shipped optimum, :mod:`vpswim.optima`). The goal is 180 s on
-2 cores for the two commands together. The summary goes to results/benchmarks/quick_path.json.
+them), installs vpswim into it (editable) and runs the quick path with the venv's Python
+(checked to import the clone's vpswim), timing each step: wall seconds and the CPU seconds
+of its processes. Then it reads the run's Snakemake log: jobs and job-seconds per rule
+(start to finish as Snakemake logs them, to the second), among them how many optimise jobs
+copied a shipped optimum (rule optimise_shipped, :mod:`vpswim.optima`). The goal is 180 s
+on 2 cores for the two commands together. The summary goes to
+results/benchmarks/quick_path.json.
 """
 
 from __future__ import annotations
@@ -93,8 +94,8 @@ def main() -> None:
         total = sum(s["wall_s"] for s in steps.values())
         logs = sorted((clone / ".snakemake" / "log").glob("*.snakemake.log"))
         rules = rule_times(logs[-1])
-        optimise_logs = sorted((clone / "logs" / "optimise").glob("*.log"))
-        copied = sum("shipped optimum" in f.read_text() for f in optimise_logs)
+        copied = rules.get("optimise_shipped", {}).get("jobs", 0)
+        searched = rules.get("optimise", {}).get("jobs", 0)
     finally:
         if not args.keep:
             shutil.rmtree(work, ignore_errors=True)
@@ -106,10 +107,10 @@ def main() -> None:
     print("job-seconds per rule (Snakemake's log):")
     for rule, r in rules.items():
         print(f"  {rule:20s} {r['jobs']:3d} jobs {r['job_s']:6.0f} s")
-    print(f"optimise jobs that copied a shipped optimum: {copied} of {len(optimise_logs)}")
+    print(f"optimise jobs that copied a shipped optimum: {copied} of {copied + searched}")
     write_result(__file__, {"head": head, "cores": args.cores, "steps": steps,
                             "total_wall_s": total, "goal_s": GOAL, "rules": rules,
-                            "optimise_jobs": len(optimise_logs), "optimise_copied": copied})
+                            "optimise_jobs": copied + searched, "optimise_copied": copied})
 
 
 if __name__ == "__main__":
