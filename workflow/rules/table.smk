@@ -74,6 +74,9 @@ rule fields:
         method=config["method"],
         resolution=config["fields"].get("resolution", config["resolution"]),
     threads: 1
+    # first among ready jobs: they need no table, and left to the end (as the greedy
+    # scheduler left them) they and figure 9 were the quick path's serial tail
+    priority: 1
     wildcard_constraints:
         name="|".join(map(re.escape, FIELDS)) or "$^",
     script:
