@@ -1,11 +1,12 @@
 """The Snakemake workflow end to end, on the coarse config, in a temporary directory.
 
-The smoke run builds all eight figures; the tests after it reuse its directory: a second
-run has nothing to do, a deleted table is published again from its staged copy, a gather
-that fails keeps the previous table, a damaged row (and a foreign point in it) is solved
-again by a plain run, one added delta re-runs only the new solves and what depends on
-them, and a run killed by SIGKILL in the middle of a row of solves resumes with plain
-``snakemake``, keeping the points it had finished. Bad config values and
+The smoke run (``coarse_run``, tests/conftest.py: made once per session) builds all eight
+figures; the tests after it start from its outputs: a second run has nothing to do, and each
+of the others works on its own copy of the run: a deleted table is published again from its
+staged copy, a gather that fails keeps the previous table, a damaged row (and a foreign
+point in it) is solved again by a plain run, one added delta re-runs only the new solves and
+what depends on them, and a run killed by SIGKILL in the middle of a row of solves resumes
+with plain ``snakemake``, keeping the points it had finished. Bad config values and
 ``snakemake --lint`` are checked on their own.
 """
 
@@ -81,18 +82,24 @@ def _write_config(workdir: Path, name: str, config: dict) -> str:
     return f"config/{name}"
 
 
-@pytest.fixture(scope="module")
-def smoke(tmp_path_factory) -> Path:
+@pytest.fixture(scope="session")
+def needed() -> None:
+    """Skip the smoke run's tests (before waiting for it) while a module it needs is missing."""
     missing = _missing()
     if missing:
         pytest.skip(f"the smoke run needs {', '.join(missing)} (not written yet)")
-    workdir = copy_workflow(tmp_path_factory.mktemp("smoke"))
-    start = time.perf_counter()
-    run = _snakemake(workdir, "-j2", "--configfile", "config/coarse.yaml")
-    elapsed = time.perf_counter() - start
-    assert run.returncode == 0, run.stderr[-4000:]
-    print(f"coarse smoke run: {elapsed:.1f} s")
-    return workdir
+
+
+@pytest.fixture
+def smoke(needed, coarse_run) -> Path:
+    """The smoke run's directory, shared: read it, or run Snakemake dry in it."""
+    return coarse_run
+
+
+@pytest.fixture
+def smoke_copy(needed, copy_run) -> Path:
+    """A copy of the smoke run's directory, for a test that changes it."""
+    return copy_run
 
 
 def test_smoke_run_builds_every_figure(smoke):
@@ -148,32 +155,32 @@ def test_second_run_has_nothing_to_do(smoke):
     assert "Nothing to be done" in run.stdout + run.stderr
 
 
-def test_a_deleted_table_is_published_again(smoke):
+def test_a_deleted_table_is_published_again(smoke_copy):
     """results/table.nc is a final target: deleted, it is copied again from its staged
     copy, and nothing that read the table reruns."""
-    table = smoke / "results" / "table.nc"
+    table = smoke_copy / "results" / "table.nc"
     table.unlink()
-    run = _snakemake(smoke, "-j2", "--configfile", "config/coarse.yaml")
+    run = _snakemake(smoke_copy, "-j2", "--configfile", "config/coarse.yaml")
     assert run.returncode == 0, run.stderr[-3000:]
     assert _job_counts(run.stdout + run.stderr) == {"publish": 1, "all": 1}
-    assert table.read_bytes() == (smoke / wc.staged(wc.TABLE)).read_bytes()
+    assert table.read_bytes() == (smoke_copy / wc.staged(wc.TABLE)).read_bytes()
 
 
-def test_a_failed_gather_keeps_the_table_and_a_damaged_row_heals(smoke):
+def test_a_failed_gather_keeps_the_table_and_a_damaged_row_heals(smoke_copy):
     """A row with an unconverged point fails the gather with one line naming the point,
     and the published table stays as it was. That row truncated to half, with one of its
     points replaced by another row's, is set aside and solved again by a plain run (the
     foreign point re-solved, the others read from the cache), and the table comes back."""
     from vpswim.io import read_netcdf, write_netcdf_atomic
 
-    table = smoke / "results" / "table.nc"
+    table = smoke_copy / "results" / "table.nc"
     before, original = table.read_bytes(), read_netcdf(table)
     n, Bi = wc.rows(COARSE)[1]
-    row_file = smoke / wc.row_path(n, Bi)
+    row_file = smoke_copy / wc.row_path(n, Bi)
     row = read_netcdf(row_file)
     row["converged"][..., 2] = 0
     write_netcdf_atomic(row, row_file)
-    run = _snakemake(smoke, "-j2", "--configfile", "config/coarse.yaml")
+    run = _snakemake(smoke_copy, "-j2", "--configfile", "config/coarse.yaml")
     assert run.returncode != 0
     delta = float(row["delta"][2])
     lines = [line for line in run.stderr.splitlines() if line.startswith("vpswim: gather")]
@@ -184,13 +191,13 @@ def test_a_failed_gather_keeps_the_table_and_a_damaged_row_heals(smoke):
     data = row_file.read_bytes()
     row_file.write_bytes(data[: len(data) // 2])
     other = wc.rows(COARSE)[2]
-    shutil.copyfile(smoke / _point(*other, delta), smoke / _point(n, Bi, delta))
-    run = _snakemake(smoke, "-j2", "--configfile", "config/coarse.yaml")
+    shutil.copyfile(smoke_copy / _point(*other, delta), smoke_copy / _point(n, Bi, delta))
+    run = _snakemake(smoke_copy, "-j2", "--configfile", "config/coarse.yaml")
     assert run.returncode == 0, run.stderr[-3000:]
     assert f"vpswim: {wc.row_path(n, Bi)} set aside as" in run.stderr
     counts = _job_counts(run.stdout + run.stderr)
     assert counts["solve"] == 1 and counts["gather"] == 1
-    log = (smoke / "logs" / "solve" / f"n{wc.token(n)}" / f"Bi{wc.token(Bi)}.log").read_text()
+    log = (smoke_copy / "logs" / "solve" / f"n{wc.token(n)}" / f"Bi{wc.token(Bi)}.log").read_text()
     assert f"holds Bi = [{other[1]:.10g}] (1 values), not [{Bi:.10g}]" in log
     assert ": 1 of " in log.splitlines()[-1]  # only the foreign point solved again
     healed = read_netcdf(table)
@@ -199,14 +206,14 @@ def test_a_failed_gather_keeps_the_table_and_a_damaged_row_heals(smoke):
         np.testing.assert_allclose(healed[name], original[name], rtol=1e-6)
 
 
-def test_adding_a_delta_reruns_only_new_points_and_dependents(smoke):
+def test_adding_a_delta_reruns_only_new_points_and_dependents(smoke_copy):
     from vpswim.figures import FIGURES
     from vpswim.io import read_netcdf
 
     config = copy.deepcopy(COARSE)
     config["grid"]["delta"]["extra"] = [0.5]
-    path = _write_config(smoke, "coarse_plus_delta.yaml", config)
-    run = _snakemake(smoke, "-n", "--configfile", path)
+    path = _write_config(smoke_copy, "coarse_plus_delta.yaml", config)
+    run = _snakemake(smoke_copy, "-n", "--configfile", path)
     assert run.returncode == 0, run.stderr[-2000:]
     dependent = [k for k in config["figures"]
                  if any(key == "table" or key.startswith("sweep_")
@@ -220,32 +227,30 @@ def test_adding_a_delta_reruns_only_new_points_and_dependents(smoke):
     assert ours == {k: v for k, v in expected.items() if v}
     assert all(v == 1 for v in counts.values()), counts  # hooked-in reports on the table
     # ... but each row solves only its new point: the others come from their records.
-    old = {p: (smoke / _point(*p)).stat().st_mtime_ns for p in wc.points(COARSE)}
-    run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", path)
+    old = {p: (smoke_copy / _point(*p)).stat().st_mtime_ns for p in wc.points(COARSE)}
+    run = _snakemake(smoke_copy, "results/table.nc", "-j2", "--configfile", path)
     assert run.returncode == 0, run.stderr[-3000:]
-    assert all((smoke / _point(*p)).stat().st_mtime_ns == t for p, t in old.items())
+    assert all((smoke_copy / _point(*p)).stat().st_mtime_ns == t for p, t in old.items())
     new = set(wc.points(config)) - set(old)
     assert {p[2] for p in new} == {0.5} and len(new) == len(wc.rows(config))
-    assert all((smoke / _point(*p)).is_file() for p in new)
-    assert 0.5 in read_netcdf(smoke / "results" / "table.nc")["delta"].values
-    run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", "config/coarse.yaml")
-    assert run.returncode == 0, run.stderr[-3000:]  # back to the smoke run's table
+    assert all((smoke_copy / _point(*p)).is_file() for p in new)
+    assert 0.5 in read_netcdf(smoke_copy / "results" / "table.nc")["delta"].values
 
 
-def test_sigkill_during_a_solve_resumes(smoke):
+def test_sigkill_during_a_solve_resumes(smoke_copy):
     from vpswim.io import read_netcdf
 
     n, Bi = max(wc.rows(COARSE), key=lambda row: (row[1], -row[0]))
-    row = smoke / wc.row_path(n, Bi)
-    log = smoke / "logs" / "solve" / row.relative_to(smoke / "results" / "rows")
+    row = smoke_copy / wc.row_path(n, Bi)
+    log = smoke_copy / "logs" / "solve" / row.relative_to(smoke_copy / "results" / "rows")
     log = log.with_suffix(".log")
     deltas = wc.delta_values(COARSE["grid"]["delta"])
-    points = [smoke / _point(n, Bi, d) for d in deltas]
-    for path in (row, log, *points, smoke / wc.TABLE, smoke / wc.staged(wc.TABLE)):
+    points = [smoke_copy / _point(n, Bi, d) for d in deltas]
+    for path in (row, log, *points, smoke_copy / wc.TABLE, smoke_copy / wc.staged(wc.TABLE)):
         path.unlink()  # as on a first run
     env = {**os.environ, "MPLBACKEND": "Agg"}
     proc = subprocess.Popen([sys.executable, "-m", "snakemake", "results/table.nc", "-j2",
-                             "--configfile", "config/coarse.yaml"], cwd=smoke, env=env,
+                             "--configfile", "config/coarse.yaml"], cwd=smoke_copy, env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             start_new_session=True)
     deadline = time.monotonic() + 600
@@ -256,15 +261,15 @@ def test_sigkill_during_a_solve_resumes(smoke):
     assert not row.exists()  # killed while the row was being solved
     finished = {p: p.stat().st_mtime_ns for p in points if p.exists()}
     assert len(finished) < len(points)
-    for path in (smoke / "results").rglob("*.nc"):  # nothing half-written
+    for path in (smoke_copy / "results").rglob("*.nc"):  # nothing half-written
         read_netcdf(path)
-    run = _snakemake(smoke, "results/table.nc", "-j2", "--configfile", "config/coarse.yaml")
+    run = _snakemake(smoke_copy, "results/table.nc", "-j2", "--configfile", "config/coarse.yaml")
     assert run.returncode == 0, run.stderr[-3000:]
     counts = _job_counts(run.stdout + run.stderr)
     assert counts == {"solve": 1, "gather": 1, "publish": 1}
     assert all(p.stat().st_mtime_ns == t for p, t in finished.items())  # not re-solved
     assert row.is_file() and all(p.is_file() for p in points)
-    assert int(read_netcdf(smoke / "results" / "table.nc")["converged"].min()) == 1
+    assert int(read_netcdf(smoke_copy / "results" / "table.nc")["converged"].min()) == 1
 
 
 def _refused_before_any_job(workdir: Path, run: subprocess.CompletedProcess) -> str:
