@@ -32,6 +32,9 @@ from vpswim.workflow.config import check_config
 
 ROOT = Path(__file__).resolve().parents[1]
 COARSE = check_config(yaml.safe_load((ROOT / "config" / "coarse.yaml").read_text()))
+#: The rules that read the table, directly or not: left out (``--omit-from``) of runs that
+#: check only the table.
+TABLE_READERS = ("sweep", "optimise", "figure", "validation", "report_pages")
 #: Lints we accept, each explained in the README.
 ACCEPTED_LINTS = {"Specify a conda environment or container for each rule."}
 #: What the smoke run needs from the other modules (skip, naming them, until they exist).
@@ -170,7 +173,10 @@ def test_a_failed_gather_keeps_the_table_and_a_damaged_row_heals(smoke_copy):
     """A row with an unconverged point fails the gather with one line naming the point,
     and the published table stays as it was. That row truncated to half, with one of its
     points replaced by another row's, is set aside and solved again by a plain run (the
-    foreign point re-solved, the others read from the cache), and the table comes back."""
+    foreign point re-solved, the others read from the cache), and the table comes back.
+    (That run leaves out the jobs that read the table, which would only draw again what
+    the smoke run drew; with a target of results/table.nc alone the row would not be
+    solved: Snakemake does not remake a missing input of a file that is up to date.)"""
     from vpswim.io import read_netcdf, write_netcdf_atomic
 
     table = smoke_copy / "results" / "table.nc"
@@ -192,7 +198,8 @@ def test_a_failed_gather_keeps_the_table_and_a_damaged_row_heals(smoke_copy):
     row_file.write_bytes(data[: len(data) // 2])
     other = wc.rows(COARSE)[2]
     shutil.copyfile(smoke_copy / _point(*other, delta), smoke_copy / _point(n, Bi, delta))
-    run = _snakemake(smoke_copy, "-j2", "--configfile", "config/coarse.yaml")
+    run = _snakemake(smoke_copy, "-j2", "--configfile", "config/coarse.yaml", "--omit-from",
+                     *TABLE_READERS)
     assert run.returncode == 0, run.stderr[-3000:]
     assert f"vpswim: {wc.row_path(n, Bi)} set aside as" in run.stderr
     counts = _job_counts(run.stdout + run.stderr)
