@@ -1,4 +1,4 @@
-"""The coarse workflow run, made once and shared by the tests of tests/test_workflow.py.
+"""The coarse workflow run, made once and shared by the workflow and SLURM tests.
 
 ``snakemake -j2 --configfile config/coarse.yaml`` in a copy of the workflow (the smoke run:
 every figure, table, sweep and field file of the coarse config). It starts in the background

@@ -1,11 +1,16 @@
-"""The coarse workflow through a real single-node SLURM cluster (``SLURM_TEST=1``).
+"""The workflow through a real single-node SLURM cluster (``SLURM_TEST=1``).
 
 ``tests/slurm/cluster.sh up`` installs munge and SLURM from Debian if missing and starts
 munged, slurmctld and slurmd on loopback; the workflow then runs with
-``--workflow-profile profiles/slurm`` to all figures. The jobs must have gone through
-SLURM (their job ids in Snakemake's log, completed in ``scontrol``, one SLURM job per (n, Bi)
-row of solves, the local rules not submitted), and the force table must equal to
-rounding the one of a local run of the same config, which runs alongside to save time.
+``--workflow-profile profiles/slurm`` on the coarse config's n = 1 rows (four row jobs of
+solves; the sweeps' n cut to match) to the force table, the fields, the optimised gait and
+figure 10: every solve, fields and optimise job goes to SLURM, and the gather, publish and
+figure10 jobs run on the submit host. (The coarse workflow's other figures, its sweeps and
+the report pages only read the table; tests/test_workflow.py runs them.) The jobs must have
+gone through SLURM (their job ids in Snakemake's log, completed in ``scontrol``, one SLURM
+job per (n, Bi) row of solves, the local rules not submitted), and the force table and the
+fields must equal to rounding those of the local smoke run of the coarse config
+(``coarse_run``, tests/conftest.py), which runs alongside when this file runs alone.
 ``cluster.sh down`` stops every daemon afterwards.
 """
 
@@ -30,12 +35,16 @@ ROOT = Path(__file__).resolve().parents[1]
 CLUSTER = ROOT / "tests" / "slurm" / "cluster.sh"
 PROFILE = yaml.safe_load((ROOT / "profiles" / "slurm" / "config.yaml").read_text())
 COARSE = "config/coarse.yaml"
+#: The SLURM run's config, written into its copy of the workflow: the coarse one on the rows
+#: of this n (the sweeps too, as the table must hold their n).
+N = 1.0
+SUBSET = "config/coarse_n1.yaml"
 #: The plugin version this profile was written and tested against.
 PLUGIN = "snakemake-executor-plugin-slurm==2.8.0"
 #: Wall-clock limit of one Snakemake run (seconds), enforced with `timeout -k`.
 RUN_LIMIT = 900
 #: Rules that must run on the submit host (`localrules:` in the Snakefile).
-LOCAL_RULES = {"gather", "publish", "sweep", "figure", "validation", "all"}
+LOCAL_RULES = {"gather", "publish", "sweep", "figure", "figure10", "validation", "all"}
 #: Table variables that are results of the solves (not wall times).
 RESULTS = ("Fx", "Fz", "D", "energy_gap", "converged", "iterations", "r_yield", "R_outer")
 
@@ -73,11 +82,25 @@ def _stop(proc: subprocess.Popen) -> None:
             proc.wait()
 
 
-def _coarse_config(workdir: Path) -> dict:
-    """The coarse config with the schema's defaults filled in."""
+def _subset_config(workdir: Path) -> dict:
+    """Write :data:`SUBSET` from the coarse config into ``workdir``; it, defaults filled in."""
     from vpswim.workflow.config import check_config
 
-    return check_config(yaml.safe_load((workdir / COARSE).read_text()))
+    raw = yaml.safe_load((workdir / COARSE).read_text())
+    raw["grid"]["n"] = [N]
+    for sweep in raw["sweeps"].values():
+        sweep["n"] = [N]
+    (workdir / SUBSET).write_text(yaml.safe_dump(raw))
+    return check_config(raw)
+
+
+def _targets(config: dict) -> list[str]:
+    """The table, the fields, the optimised gaits and figure 10 that draws them."""
+    opt = config["optimise"]
+    gaits = [f"results/optimise/n{wc.token(float(n))}_Bs{wc.token(float(B))}.nc"
+             for n in opt["n"] for B in wc.unique_sorted(opt["B_s"])]
+    return [wc.TABLE, *(f"results/fields/{name}.nc" for name in wc.field_cases(config)),
+            *gaits, "results/figures/fig10.pdf", "results/figures/fig10.png"]
 
 
 def _failed(proc: subprocess.CompletedProcess) -> str:
@@ -103,35 +126,17 @@ def cluster(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def local_run(tmp_path_factory):
-    """A local run of the same config to results/table.nc (the default profile, -j2),
-    started first so that it overlaps the cluster's set-up and the SLURM run."""
-    workdir = copy_workflow(tmp_path_factory.mktemp("wf") / "local")
-    proc = _start_snakemake(workdir, "results/table.nc", "--configfile", COARSE)
-    try:
-        yield workdir, proc
-    finally:
-        _stop(proc)
-
-
-@pytest.fixture(scope="module")
-def slurm_run(local_run, cluster, tmp_path_factory):
-    """The coarse workflow to all figures through the slurm executor."""
+def slurm_run(cluster, tmp_path_factory):
+    """The workflow on :data:`SUBSET` to :func:`_targets` through the slurm executor:
+    its directory, its config and Snakemake's output."""
     workdir = copy_workflow(tmp_path_factory.mktemp("wf") / "slurm")
-    proc = _start_snakemake(workdir, "--workflow-profile", "profiles/slurm",
-                            "--configfile", COARSE, "--slurm-keep-successful-logs")
+    config = _subset_config(workdir)
+    proc = _start_snakemake(workdir, *_targets(config), "--workflow-profile", "profiles/slurm",
+                            "--configfile", SUBSET, "--slurm-keep-successful-logs")
     try:
-        return workdir, _finish(proc, workdir)
+        return workdir, config, _finish(proc, workdir)
     finally:
         _stop(proc)
-
-
-@pytest.fixture(scope="module")
-def local_table(local_run) -> Path:
-    """results/table.nc of the local run."""
-    workdir, proc = local_run
-    _finish(proc, workdir)
-    return workdir / "results" / "table.nc"
 
 
 def _submitted(log: str) -> dict[str, str]:
@@ -146,10 +151,9 @@ def _job_kind(slurm_log: Path) -> str:
     return parts[parts.index("slurm_logs") + 1]
 
 
-def test_all_figures_built_through_slurm(slurm_run):
-    workdir, log = slurm_run
-    config = _coarse_config(workdir)
-    for target in wc.figure_targets(config):
+def test_targets_built_through_slurm(slurm_run):
+    workdir, config, log = slurm_run
+    for target in _targets(config):
         assert (workdir / target).stat().st_size > 0, target
     jobs = _submitted(log)
     assert jobs, "no job was submitted to SLURM"
@@ -162,8 +166,7 @@ def test_all_figures_built_through_slurm(slurm_run):
 
 
 def test_each_row_is_one_slurm_job(slurm_run):
-    workdir, log = slurm_run
-    config = _coarse_config(workdir)
+    workdir, config, log = slurm_run
     logs = [Path(p.replace("%j", j)) for j, p in _submitted(log).items()]
     solves = [p for p in logs if _job_kind(p) == "rule_solve"]
     # One SLURM job per (n, Bi) row, and every point solved inside them: its record cached.
@@ -171,17 +174,33 @@ def test_each_row_is_one_slurm_job(slurm_run):
     for n, Bi, delta in wc.points(config):
         path = wc.point_path(n, Bi, delta, config["method"], config["resolution"])
         assert (workdir / path).is_file(), path
-    # The cheap rules ran on the submit host: no SLURM job of theirs.
+    # The fields and the optimised gait went through SLURM too; the cheap rules ran on the
+    # submit host: no SLURM job of theirs.
     submitted_rules = {_job_kind(p).removeprefix("rule_") for p in logs if p not in solves}
+    assert submitted_rules == {"fields", "optimise"}, submitted_rules
     assert not submitted_rules & LOCAL_RULES, submitted_rules
 
 
-def test_table_equals_local_run(slurm_run, local_table):
-    workdir, _ = slurm_run
+def test_table_and_fields_equal_the_local_run(slurm_run, coarse_run):
+    workdir, config, _ = slurm_run
     with xr.open_dataset(workdir / "results" / "table.nc") as remote, \
-         xr.open_dataset(local_table) as local:
+         xr.open_dataset(coarse_run / "results" / "table.nc") as coarse:
+        np.testing.assert_array_equal(remote["n"], [N])
+        local = coarse.sel(n=[N])
         for name in ("n", "Bi", "delta", "theta"):
             np.testing.assert_array_equal(remote[name], local[name], err_msg=name)
         for name in RESULTS:
             np.testing.assert_allclose(remote[name], local[name], rtol=1e-9, atol=1e-12,
                                        err_msg=name)
+    fields = sorted((coarse_run / "results" / "fields").glob("*.nc"))
+    assert len(fields) == len(wc.field_cases(config))
+    for path in fields:
+        with xr.open_dataset(workdir / "results" / "fields" / path.name) as remote, \
+             xr.open_dataset(path) as local:
+            assert set(remote.data_vars) == set(local.data_vars), path.name
+            for name in remote.data_vars:
+                np.testing.assert_allclose(remote[name], local[name], rtol=1e-9, atol=1e-12,
+                                           err_msg=f"{path.name}: {name}")
+            for key in ("Fx", "Fz", "D"):
+                assert remote.attrs[key] == pytest.approx(local.attrs[key], rel=1e-9,
+                                                          abs=1e-12), (path.name, key)

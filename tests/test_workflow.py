@@ -1,13 +1,13 @@
 """The Snakemake workflow end to end, on the coarse config, in a temporary directory.
 
-The smoke run (``coarse_run``, tests/conftest.py: made once per session) builds all eight
-figures; the tests after it start from its outputs: a second run has nothing to do, and each
-of the others works on its own copy of the run: a deleted table is published again from its
-staged copy, a gather that fails keeps the previous table, a damaged row (and a foreign
-point in it) is solved again by a plain run, one added delta re-runs only the new solves and
-what depends on them, and a run killed by SIGKILL in the middle of a row of solves resumes
-with plain ``snakemake``, keeping the points it had finished. Bad config values and
-``snakemake --lint`` are checked on their own.
+The smoke run (``coarse_run``, tests/conftest.py: made once, shared with
+tests/test_slurm.py) builds all eight figures; the tests after it start from its outputs: a
+second run has nothing to do, and each of the others works on its own copy of the run: a
+deleted table is published again from its staged copy, a gather that fails keeps the
+previous table, a damaged row (and a foreign point in it) is solved again by a plain run,
+one added delta re-runs only the new solves and what depends on them, and a run killed by
+SIGKILL in the middle of a row of solves resumes with plain ``snakemake``, keeping the
+points it had finished. Bad config values and ``snakemake --lint`` are checked on their own.
 """
 
 from __future__ import annotations
