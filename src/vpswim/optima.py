@@ -91,9 +91,11 @@ def shipped_folder() -> Path:
     return Path(os.environ.get("VPSWIM_SHIPPED_OPTIMA", OPTIMA))
 
 
-def find(key: Mapping, folder: str | os.PathLike | None = None) -> Path | None:
-    """The shipped optimum file whose key equals ``key`` (None if there is none)."""
-    return next((path for path, k in _shipped_keys(folder).items() if k == dict(key)), None)
+def find(key: Mapping, shipped: Mapping[Path, dict] | None = None) -> Path | None:
+    """The shipped optimum file whose key equals ``key`` (None if there is none), among
+    ``shipped`` (file -> key, default: those of :func:`shipped_folder`)."""
+    shipped = shipped_keys() if shipped is None else shipped
+    return next((path for path, k in shipped.items() if k == dict(key)), None)
 
 
 def shipped_jobs(cases: Mapping[str, Mapping], table_path: str | os.PathLike,
@@ -105,17 +107,17 @@ def shipped_jobs(cases: Mapping[str, Mapping], table_path: str | os.PathLike,
     from vpswim.io import read_netcdf_variables
 
     fingerprint = table_fingerprint(read_netcdf_variables(table_path))
-    shipped = {tuple(sorted(k.items())): path for path, k in _shipped_keys(folder).items()}
+    shipped = shipped_keys(folder)
     out = {}
     for name, c in cases.items():
         key = job_key(c["n"], c["B_s"], c["modes"], c["min_curvature_radius"],
                       c["wavelength_over_radius"], fingerprint)
-        if (path := shipped.get(tuple(sorted(key.items())))) is not None:
+        if (path := find(key, shipped)) is not None:
             out[name] = path
     return out
 
 
-def _shipped_keys(folder: str | os.PathLike | None) -> dict[Path, dict]:
+def shipped_keys(folder: str | os.PathLike | None = None) -> dict[Path, dict]:
     """The key of every optimum file in ``folder`` (default :func:`shipped_folder`)."""
     folder = Path(folder) if folder is not None else shipped_folder()
     paths = sorted(folder.glob("*.nc")) if folder.is_dir() else []
