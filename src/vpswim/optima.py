@@ -28,8 +28,7 @@ from vpswim._checks import ParameterError
 OPTIMA = Path(__file__).resolve().parent / "data" / "optima"
 #: The table variables a :class:`vpswim.table.ForceTable` reads (:func:`table_fingerprint`).
 TABLE_VARIABLES = ("n", "Bi", "delta", "theta", "Fx", "Fz", "r_yield", "converged")
-#: The attributes of an optimum file that make up its key, besides the settings of
-#: :func:`job_key` (n, B_s, modes, rho, wavelength_over_radius).
+#: The attributes of an optimum file that make up its key besides :data:`SETTINGS`.
 REVISION_ATTRS = ("table_fingerprint", "optimiser_revision")
 
 
@@ -59,23 +58,25 @@ def optimiser_revision() -> str:
     return digest.hexdigest()[:16]
 
 
+#: The settings in a key, as the attributes of :func:`vpswim.optimise.optimum_record` name them.
+SETTINGS = {"n": float, "B_s": float, "modes": int, "rho": float,
+            "wavelength_over_radius": float}
+
+
 def job_key(n: float, B_s: float, modes: int, rho: float, wavelength_over_radius: float,
             table_fingerprint: str) -> dict[str, float | int | str]:
-    """The key of one optimisation: its settings (as the attributes of
-    :func:`vpswim.optimise.optimum_record` name them) and the two revisions."""
-    return {"n": float(n), "B_s": float(B_s), "modes": int(modes), "rho": float(rho),
-            "wavelength_over_radius": float(wavelength_over_radius),
-            "table_fingerprint": table_fingerprint, "optimiser_revision": optimiser_revision()}
+    """The key of one optimisation: its settings and the two revisions (this optimiser's)."""
+    return key_of({"n": n, "B_s": B_s, "modes": modes, "rho": rho,
+                   "wavelength_over_radius": wavelength_over_radius,
+                   "table_fingerprint": table_fingerprint,
+                   "optimiser_revision": optimiser_revision()})
 
 
 def key_of(attrs: Mapping) -> dict[str, float | int | str] | None:
     """The key recorded in an optimum file's attributes (None if it records none)."""
-    if not all(k in attrs for k in ("n", "B_s", "modes", "rho", "wavelength_over_radius",
-                                    *REVISION_ATTRS)):
+    if not all(k in attrs for k in (*SETTINGS, *REVISION_ATTRS)):
         return None
-    return {"n": float(attrs["n"]), "B_s": float(attrs["B_s"]), "modes": int(attrs["modes"]),
-            "rho": float(attrs["rho"]),
-            "wavelength_over_radius": float(attrs["wavelength_over_radius"]),
+    return {**{k: cast(attrs[k]) for k, cast in SETTINGS.items()},
             **{k: str(attrs[k]) for k in REVISION_ATTRS}}
 
 

@@ -8,7 +8,7 @@ import logging
 from typing import TYPE_CHECKING
 
 from vpswim import optima
-from vpswim.io import read_netcdf, write_netcdf_atomic
+from vpswim.io import write_netcdf_atomic
 from vpswim.optimise import optimise, optimum_record
 from vpswim.workflow.laws import job_force_law
 
@@ -28,7 +28,7 @@ logging.info("eta = %.6f (a = %.4f, margin over the paper's gaits %+.4f), %d sol
              "converged %s, spread %.2e", opt.eta, opt.a, opt.margin, opt.solves, opt.seconds,
              opt.converged, opt.spread)
 fingerprint = ("newtonian" if case["force_law"] == "newtonian"
-               else optima.table_fingerprint(read_netcdf(snakemake.input[0])))
+               else optima.table_fingerprint(law.ds))
 record = optimum_record(opt, force_law=label, config=case)
 record.attrs.update({"table_fingerprint": fingerprint,
                      "optimiser_revision": optima.optimiser_revision()})
