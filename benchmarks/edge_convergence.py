@@ -14,14 +14,19 @@ R = 1 + g (R0 - 1), g in ``--grow``, with the duality gap driven to
 sets R, ``conic._outer_yield``; NaN where the yielded zone reaches R), the duality gap the
 interior-point solve reached, its status, and the seconds.
 
-The verdict per point, on the accuracy goal's scale (0.3 % of |F|): ``grid`` is the move of
-F over the last two grid refinements on the largest R, ``radius`` the move over the last
-two radii on the finest grid; the point is settled when both are below 0.3 %. A yielded zone
-that reaches R on the largest R is reported as such: no grid on that R can be converged.
-The largest duality gap among the solves of the two sequences is printed with the verdict:
-at the window's edge F_x is a share sigma = |F_x sin delta| / D of 1e-4 or less of the
-dissipation, so a solve that stops short of the tight gap can give an F_x that is wrong by
-tens of per cent while its objective is right.
+Each solve is checked by the discrete minimum principle (:mod:`vpswim.cylinder.nesting`):
+the previous grid of ``--grids`` on the same R, interpolated onto it, is a feasible point of
+its program, so a solve whose J_h exceeds that point's by more than its own reported
+duality gap is *refuted*: it is not its grid's minimiser, whatever its status. At the
+window's edge F_x is a share sigma = |F_x sin delta| / D of 1e-6 to 1e-4 of the
+dissipation, so an interior-point iterate that stops a few 1e-4 above the minimum in J_h
+can carry an F_x wrong by a factor of ten while its energy identity holds.
+
+The verdict per point, on the accuracy goal's scale (0.3 % of |F|), uses the solves that
+are not refuted: ``grid`` is the move of F over the last two grid refinements on the
+largest R, ``radius`` the move over the last two radii on the finest grid; the point is
+settled when both are below 0.3 %. A yielded zone that reaches R on the largest R is
+reported as such: no grid on that R can be converged.
 Solves are appended to ``--solves`` (JSON lines) as they finish and not repeated, so a run
 resumes; the verdicts go to results/benchmarks/edge_convergence.json.
 """
@@ -39,7 +44,7 @@ from _output import write_result
 from _sample import PointLog, floats, snap, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder import conic
+from vpswim.cylinder import conic, nesting
 
 #: The accuracy goal on |F| that a settled point's last two moves must meet.
 SETTLED = 3e-3
@@ -50,25 +55,34 @@ def grids(text: str) -> list[tuple[int, int]]:
     return [tuple(int(k) for k in g.split("x")) for g in text.split(",")]  # type: ignore[misc]
 
 
-def solve_one(task: tuple) -> dict:
-    """One plain grid on one radius (a worker's job)."""
-    n, Bi, delta, R0, g, nr, ntheta = task
+def solve_sequence(task: tuple) -> list[dict]:
+    """The grids of one radius in turn, each checked against the previous one (a worker's
+    job): ``excess`` is (J_h - J_h(prolonged previous)) / J_h(prolonged previous)."""
+    n, Bi, delta, R0, g, order = task
     U = (math.sin(delta), math.cos(delta))
     R = 1.0 + g * (R0 - 1.0)
-    spec = {**conic.PRESETS["default"], "nr": nr, "ntheta": ntheta}
-    t0 = time.process_time()
-    level = conic._run(n, Bi, U, R, spec, (conic.default_tol(n, delta), conic.WINDOW_GAP_TOL,
-                                           None))
-    r_y = float(np.max(level.r_y)) if level.inside else math.nan
-    return {"n": n, "Bi": Bi, "delta": delta, "grow": g, "nr": nr, "ntheta": ntheta, "R": R,
-            "Fx": float(level.res.F[0]), "Fz": float(level.res.F[1]), "r_y": r_y,
-            "status": level.res.status, "gap": float(level.res.gap),
-            "cpu_s": time.process_time() - t0}
+    records, previous = [], None
+    for nr, ntheta in order:
+        spec = {**conic.PRESETS["default"], "nr": nr, "ntheta": ntheta}
+        t0 = time.process_time()
+        level = conic._run(n, Bi, U, R, spec, (conic.default_tol(n, delta),
+                                               conic.WINDOW_GAP_TOL, None))
+        ex = (math.nan if previous is None else
+              nesting.excess(previous.disc, previous.res.y, level.disc, level.res.y, n, Bi, U))
+        previous = level
+        records.append({
+            "n": n, "Bi": Bi, "delta": delta, "grow": g, "nr": nr, "ntheta": ntheta, "R": R,
+            "Fx": float(level.res.F[0]), "Fz": float(level.res.F[1]),
+            "r_y": float(np.max(level.r_y)) if level.inside else math.nan,
+            "status": level.res.status, "gap": float(level.res.gap), "excess": ex,
+            "refuted": bool(ex > level.res.gap), "cpu_s": time.process_time() - t0})
+    return records
 
 
 def verdict(solves: list[dict], order: list[tuple[int, int]], grow: list[float]) -> dict:
-    """Moves of F (relative to |F|) over the last two grids and the last two radii."""
-    by = {(r["grow"], r["nr"], r["ntheta"]): r for r in solves}
+    """Moves of F (relative to |F|) over the last two grids and the last two radii, among
+    the solves that are not refuted."""
+    by = {(r["grow"], r["nr"], r["ntheta"]): r for r in solves if not r["refuted"]}
 
     def moves(keys: list[tuple]) -> list[float]:
         F = [np.array([by[k]["Fx"], by[k]["Fz"]]) for k in keys if k in by]
@@ -78,13 +92,14 @@ def verdict(solves: list[dict], order: list[tuple[int, int]], grow: list[float])
     grid_keys = [(grow[-1], *g) for g in order]
     radius_keys = [(g, *order[-1]) for g in grow]
     grid_moves, radius_moves = moves(grid_keys), moves(radius_keys)
-    worst = max((by[k]["gap"] for k in {*grid_keys, *radius_keys} if k in by), default=math.nan)
     last = by.get((grow[-1], *order[-1]))
     reaches = last is not None and math.isnan(last["r_y"])
     settled = (len(grid_moves) >= 2 and max(grid_moves[-2:]) < SETTLED
                and len(radius_moves) >= 2 and max(radius_moves[-2:]) < SETTLED and not reaches)
-    return {"grid_moves": grid_moves, "radius_moves": radius_moves,
-            "reaches_R": reaches, "settled": settled, "worst_gap": worst}
+    return {"grid_moves": grid_moves, "radius_moves": radius_moves, "reaches_R": reaches,
+            "settled": settled, "refuted": sum(r["refuted"] for r in solves),
+            "finest_unrefuted": max(((r["nr"], r["ntheta"]) for r in solves if not r["refuted"]),
+                                    key=lambda grid: grid[0] * grid[1], default=None)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -107,28 +122,33 @@ def main(argv: list[str] | None = None) -> int:
                 delta = snap(deltas, s / float(window_coordinate(1.0, n, Bi)))
                 sol = conic.solve(n, Bi, delta)
                 points.append((n, Bi, delta, float(sol.grid["R"]), sol))
-    tasks = [(n, Bi, delta, R0, g, nr, nt) for n, Bi, delta, R0, _ in points
-             for g in args.grow for nr, nt in args.grids
-             if log.get((n, Bi, delta, g, nr, nt)) is None]
+    tasks = [(n, Bi, delta, R0, g, args.grids) for n, Bi, delta, R0, _ in points
+             for g in args.grow
+             if any("excess" not in (log.get((n, Bi, delta, g, *grid)) or {})
+                    for grid in args.grids)]
     print(f"{'n':>4} {'Bi':>7} {'delta':>9} {'grow':>4} {'grid':>7} {'R':>6} {'Fx':>12} "
-          f"{'Fz':>12} {'r_y':>6} {'gap':>8} {'cpu s':>6}  status")
+          f"{'Fz':>12} {'r_y':>6} {'gap':>8} {'excess':>9} {'cpu s':>6}  status")
     with multiprocessing.Pool(args.jobs) as pool:
-        for rec in pool.imap_unordered(solve_one, tasks):
-            log.append(rec)
-            print(f"{rec['n']:4g} {rec['Bi']:7.1f} {rec['delta']:9.3g} {rec['grow']:4g} "
-                  f"{rec['nr']:>3}x{rec['ntheta']:<3} {rec['R']:6.2f} {rec['Fx']:12.6g} "
-                  f"{rec['Fz']:12.6g} {rec['r_y']:6.2f} {rec['gap']:8.1e} {rec['cpu_s']:6.0f}  "
-                  f"{rec['status']}", flush=True)
+        for records in pool.imap_unordered(solve_sequence, tasks):
+            for rec in records:
+                log.append(rec)
+                print(f"{rec['n']:4g} {rec['Bi']:7.1f} {rec['delta']:9.3g} {rec['grow']:4g} "
+                      f"{rec['nr']:>3}x{rec['ntheta']:<3} {rec['R']:6.2f} {rec['Fx']:12.6g} "
+                      f"{rec['Fz']:12.6g} {rec['r_y']:6.2f} {rec['gap']:8.1e} "
+                      f"{rec['excess']:9.1e} {rec['cpu_s']:6.0f}  {rec['status']}"
+                      f"{'  REFUTED' if rec['refuted'] else ''}", flush=True)
     out = []
     for n, Bi, delta, R0, sol in points:
-        solves = [r for r in log.done.values() if (r["n"], r["Bi"], r["delta"]) == (n, Bi, delta)]
+        solves = [r for r in log.done.values()
+                  if (r["n"], r["Bi"], r["delta"]) == (n, Bi, delta) and "excess" in r]
         v = verdict(solves, args.grids, args.grow)
         s = float(window_coordinate(delta, n, Bi))
         print(f"n = {n:g}, Bi = {Bi:g}, delta = {delta:.3g} (s = {s:.2f}, R0 = {R0:.2f}; "
               f"default Fx = {sol.Fx:.6g} +- {sol.Fx_error:.2g}): grid moves "
               f"{', '.join(f'{m:.1e}' for m in v['grid_moves'])}; radius moves "
               f"{', '.join(f'{m:.1e}' for m in v['radius_moves'])}; "
-              f"largest duality gap of these solves {v['worst_gap']:.1e}; "
+              f"{v['refuted']} of {len(solves)} solves refuted, finest unrefuted grid "
+              f"{v['finest_unrefuted']}; "
               f"{'settled' if v['settled'] else 'NOT settled'}"
               f"{' (yielded zone reaches R)' if v['reaches_R'] else ''}")
         out.append({"n": n, "Bi": Bi, "delta": delta, "s": s, "R0": R0, "default_Fx": sol.Fx,

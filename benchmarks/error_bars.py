@@ -5,6 +5,7 @@ Usage::
 
     python benchmarks/error_bars.py [--table results/table.nc] [--jobs 2] [--per-regime 10]
                                     [--ref-cells 160] [--alg2] [--limit K]
+                                    [--recheck edge,plastic]
 
 The sample (seed ``--seed``) is drawn from the table grid of ``--config``, delta > 0 (at
 delta = 0, Fx = 0 by symmetry), stratified by regime, with the n values taken in turn so
@@ -45,7 +46,13 @@ the reference's estimate (actual <= bar + ref_est); then per regime and overall 
 of points whose bars hold (the goal is 95 %), the median and largest effectivity, and the
 share meeting the accuracy goal (each component within 0.3 % of |F|, and within 1 % of
 itself where it is at least 5 % of |F|); a reference whose grids did not all solve, inside
-R and within ``conic.GAP_TOL``, is flagged and counted. With ``--alg2``, ALG2 (``method="alg2"``,
+R and within ``conic.GAP_TOL``, or one of whose levels is *refuted* by the discrete minimum
+principle (its J_h above that of the next coarser level prolonged onto it by more than its
+own duality gap, :mod:`vpswim.cylinder.nesting`: it is not its grid's minimiser), is flagged
+and counted, and the bars are also counted over the certified references alone. The
+default's own three levels are re-solved on its R and checked the same way (``DEFAULT LEVEL
+REFUTED``). ``--recheck REGIMES`` solves the logged references of those regimes again where
+they lack the check. With ``--alg2``, ALG2 (``method="alg2"``,
 ``default``) is solved at up to 8 points of Bi <= 64 and compared with the conic value
 within the two solvers' combined bars (ALG2 gives none, NaN, which counts as 0; a point
 where ALG2 does not converge counts as outside). With ``--table``, a point whose tabulated
@@ -68,7 +75,7 @@ from _output import write_result
 from _sample import REGIMES, PointLog, regime, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder import conic, solve_cylinder
+from vpswim.cylinder import conic, nesting, solve_cylinder
 from vpswim.cylinder.conic_program import SOLVED
 from vpswim.io import read_netcdf
 from vpswim.table.schema import validate_table
@@ -124,7 +131,11 @@ def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> d
         tol, refine = tol / 10.0, True
     (Fx, px, ex), (Fz, pz, ez) = (conic.richardson(np.array([lv.res.F[c] for lv in levels]))
                                   for c in (0, 1))
-    return {"Fx": Fx, "Fz": Fz, "Fx_est": ex, "Fz_est": ez,
+    # each level against the next coarser one prolonged onto it (vpswim.cylinder.nesting)
+    excess = [nesting.excess(coarse.disc, coarse.res.y, level.disc, level.res.y, n, Bi, U)
+              for level, coarse in zip(levels[:-1], levels[1:], strict=True)]
+    return {"Fx": Fx, "Fz": Fz, "Fx_est": ex, "Fz_est": ez, "excess": excess,
+            "refuted": any(e > lv.res.gap for e, lv in zip(excess, levels, strict=False)),
             "orders": [None if math.isinf(p) else p for p in (px, pz)],
             "levels": [[lv.disc.r.size - 1, lv.disc.theta.size - 1, float(lv.res.F[0]),
                         float(lv.res.F[1])] for lv in levels],
@@ -145,6 +156,8 @@ def solve_point(task: tuple) -> dict:
     name, n, Bi, delta, tabulated, cells, sigma_min, alg2, prior = task
     if prior is not None:
         rec = {**prior, "default": tabulated or prior["solved"]}
+        if "reference" not in rec:  # --recheck: the reference again, with its certificate
+            rec["reference"] = reference(n, Bi, delta, conic.solve(n, Bi, delta).grid, cells)
     else:
         rec = {"regime": name, "n": n, "Bi": Bi, "delta": delta,
                "s": float(window_coordinate(delta, n, Bi))}
@@ -160,6 +173,11 @@ def solve_point(task: tuple) -> dict:
         else:
             mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS) if name == "deep" else sol
             rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
+    if "default_levels" not in rec and rec.get("reference") is not None:
+        mapping = conic.solve(n, Bi, delta).grid
+        rec["default_levels"] = {k: v for k, v in reference(n, Bi, delta, mapping,
+                                                            mapping["ntheta"]).items()
+                                 if k in ("excess", "refuted", "levels", "status")}
     if alg2 and "alg2" not in rec:
         t0 = time.process_time()
         other = solve_cylinder(n, Bi, delta, method="alg2")
@@ -168,9 +186,10 @@ def solve_point(task: tuple) -> dict:
 
 
 def certified(ref: dict) -> bool:
-    """Whether every reference grid solved, inside R, within ``conic.GAP_TOL``."""
+    """Whether every reference grid solved, inside R, within ``conic.GAP_TOL``, and no level
+    is refuted by the next coarser one (a record without that check counts as refuted)."""
     return (all(st in SOLVED for st in ref["status"]) and ref["inside"]
-            and ref["energy_gap"] <= conic.GAP_TOL)
+            and ref["energy_gap"] <= conic.GAP_TOL and not ref.get("refuted", True))
 
 
 def assess(rec: dict) -> dict | None:
@@ -216,6 +235,7 @@ def line(rec: dict) -> str:
     return (head + " | " + " | ".join(cols) + f" | {'yes' if a['holds'] else 'NO':>4}"
             f" {'yes' if a['holds_with_ref'] else 'NO':>4} {'yes' if a['goal'] else 'no':>4}"
             f" {ref['cpu']:6.0f}" + ("" if a["certified"] else "  REFERENCE UNCERTIFIED")
+            + ("  DEFAULT LEVEL REFUTED" if rec.get("default_levels", {}).get("refuted") else "")
             + ("  TABLE DIFFERS FROM THE SOLVE" if _moved(rec) else "")
             + (f"  alg2 {rec['alg2']['Fx']:.6g}, {rec['alg2']['Fz']:.6g}: "
                f"{'within' if a['alg2_within'] else 'OUTSIDE'} the bars" if "alg2" in rec else ""))
@@ -243,6 +263,10 @@ def summarise(records: list[dict]) -> dict:
                 "holds_with_ref": float(np.mean([a["holds_with_ref"] for _, a in rated])),
                 "goal": float(np.mean([a["goal"] for _, a in rated])),
                 "uncertified_references": sum(not a["certified"] for _, a in rated),
+                "refuted_defaults": sum(bool(r.get("default_levels", {}).get("refuted"))
+                                        for r, _ in rated),
+                "holds_certified": [sum(a["holds"] for _, a in rated if a["certified"]),
+                                    sum(a["certified"] for _, a in rated)],
                 "effectivity_median": np.median(eff, axis=0).tolist(),
                 "effectivity_max": eff.max(axis=0).tolist(),
                 "ref_cpu_median": float(np.median([r["reference"]["cpu"] for r, _ in rated])),
@@ -289,6 +313,9 @@ def main(argv: list[str] | None = None) -> int:
                    help=f"comma-separated subset of {','.join(REGIMES)}")
     p.add_argument("--limit", type=int, default=0,
                    help="only K points, taken from the regimes in turn")
+    p.add_argument("--recheck", type=lambda text: text.split(","), default=[],
+                   help="regimes whose logged references lacking the nested-level check are "
+                        "solved again with it")
     p.add_argument("--points", default="results/benchmarks/error_bars.points.jsonl")
     args = p.parse_args(argv)
     if unknown := set(args.regimes) - set(REGIMES):
@@ -313,7 +340,13 @@ def main(argv: list[str] | None = None) -> int:
         prior = log.get(pt[1:])
         if prior is not None and not _same_reference(prior, args):
             prior = None
-        if prior is not None and ("alg2" in prior or pt not in alg2):
+        checked = prior is not None and (prior["reference"] is None or (
+            "default_levels" in prior
+            and (pt[0] not in args.recheck or "excess" in prior["reference"])))
+        if prior is not None and pt[0] in args.recheck and "excess" not in (
+                prior["reference"] or {"excess": None}):
+            prior = {k: v for k, v in prior.items() if k != "reference"}
+        if checked and ("alg2" in prior or pt not in alg2):
             ready.append({**prior, "default": table.get(pt[1:]) or prior["solved"]})
         else:
             tasks.append((*pt, table.get(pt[1:]), args.ref_cells, args.sigma_min, pt in alg2,
@@ -345,6 +378,9 @@ def main(argv: list[str] | None = None) -> int:
               + (f"  skipped {row['skipped']}" if row["skipped"] else "")
               + (f"  uncertified references {row['uncertified_references']}"
                  if row["uncertified_references"] else "")
+              + (f"  refuted default levels {row['refuted_defaults']}"
+                 if row["refuted_defaults"] else "")
+              + "  holds at {}/{} certified".format(*row["holds_certified"])
               + (f"  alg2 within bars {row['alg2_within']}" if "alg2_within" in row else ""))
     print(f"goal: bars hold at >= 95 % of the points; accuracy {ABS_GOAL:.1%} of |F| "
           f"({REL_GOAL:.0%} of a component >= {BIG:.0%} of |F|)")
