@@ -15,8 +15,8 @@ sets R, ``conic._outer_yield``; NaN where the yielded zone reaches R), the duali
 interior-point solve reached, its status, and the seconds.
 
 Each solve is checked by the discrete minimum principle (:mod:`vpswim.cylinder.nesting`):
-the previous grid of ``--grids`` on the same R, interpolated onto it, is a feasible point of
-its program, so a solve whose J_h exceeds that point's by more than its own reported
+each earlier grid of ``--grids`` on the same R, interpolated onto it, is a feasible point of
+its program, so a solve whose J_h exceeds the least of those by more than its own reported
 duality gap is *refuted*: it is not its grid's minimiser, whatever its status. At the
 window's edge F_x is a share sigma = |F_x sin delta| / D of 1e-6 to 1e-4 of the
 dissipation, so an interior-point iterate that stops a few 1e-4 above the minimum in J_h
@@ -56,20 +56,20 @@ def grids(text: str) -> list[tuple[int, int]]:
 
 
 def solve_sequence(task: tuple) -> list[dict]:
-    """The grids of one radius in turn, each checked against the previous one (a worker's
-    job): ``excess`` is (J_h - J_h(prolonged previous)) / J_h(prolonged previous)."""
+    """The grids of one radius in turn, each checked against the coarser ones (a worker's
+    job): ``excess`` is (J_h - B) / B, B the least J_h of their prolongations."""
     n, Bi, delta, R0, g, order = task
     U = (math.sin(delta), math.cos(delta))
     R = 1.0 + g * (R0 - 1.0)
-    records, previous = [], None
+    records, coarser = [], []
     for nr, ntheta in order:
         spec = {**conic.PRESETS["default"], "nr": nr, "ntheta": ntheta}
         t0 = time.process_time()
         level = conic._run(n, Bi, U, R, spec, (conic.default_tol(n, delta),
                                                conic.WINDOW_GAP_TOL, None))
-        ex = (math.nan if previous is None else
-              nesting.excess(previous.disc, previous.res.y, level.disc, level.res.y, n, Bi, U))
-        previous = level
+        ex = (nesting.excess(level.disc, level.res.y, coarser, n, Bi, U) if coarser
+              else math.nan)
+        coarser.append((level.disc, level.res.y))
         records.append({
             "n": n, "Bi": Bi, "delta": delta, "grow": g, "nr": nr, "ntheta": ntheta, "R": R,
             "Fx": float(level.res.F[0]), "Fz": float(level.res.F[1]),

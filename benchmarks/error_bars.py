@@ -47,7 +47,7 @@ of points whose bars hold (the goal is 95 %), the median and largest effectivity
 share meeting the accuracy goal (each component within 0.3 % of |F|, and within 1 % of
 itself where it is at least 5 % of |F|); a reference whose grids did not all solve, inside
 R and within ``conic.GAP_TOL``, or one of whose levels is *refuted* by the discrete minimum
-principle (its J_h above that of the next coarser level prolonged onto it by more than its
+principle (its J_h above that of a coarser level prolonged onto it by more than its
 own duality gap, :mod:`vpswim.cylinder.nesting`: it is not its grid's minimiser), is flagged
 and counted, and the bars are also counted over the certified references alone. The
 default's own three levels are re-solved on its R and checked the same way (``DEFAULT LEVEL
@@ -131,9 +131,10 @@ def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> d
         tol, refine = tol / 10.0, True
     (Fx, px, ex), (Fz, pz, ez) = (conic.richardson(np.array([lv.res.F[c] for lv in levels]))
                                   for c in (0, 1))
-    # each level against the next coarser one prolonged onto it (vpswim.cylinder.nesting)
-    excess = [nesting.excess(coarse.disc, coarse.res.y, level.disc, level.res.y, n, Bi, U)
-              for level, coarse in zip(levels[:-1], levels[1:], strict=True)]
+    # each level against the coarser ones prolonged onto it (vpswim.cylinder.nesting)
+    excess = [nesting.excess(level.disc, level.res.y,
+                             [(lv.disc, lv.res.y) for lv in levels[k + 1:]], n, Bi, U)
+              for k, level in enumerate(levels[:-1])]
     return {"Fx": Fx, "Fz": Fz, "Fx_est": ex, "Fz_est": ez, "excess": excess,
             "refuted": any(e > lv.res.gap for e, lv in zip(excess, levels, strict=False)),
             "orders": [None if math.isinf(p) else p for p in (px, pz)],
@@ -187,7 +188,7 @@ def solve_point(task: tuple) -> dict:
 
 def certified(ref: dict) -> bool:
     """Whether every reference grid solved, inside R, within ``conic.GAP_TOL``, and no level
-    is refuted by the next coarser one (a record without that check counts as refuted)."""
+    is refuted by the coarser ones (a record without that check counts as refuted)."""
     return (all(st in SOLVED for st in ref["status"]) and ref["inside"]
             and ref["energy_gap"] <= conic.GAP_TOL and not ref.get("refuted", True))
 

@@ -50,7 +50,7 @@ def test_a_solved_fine_grid_is_below_the_prolonged_coarse_one(n: float, Bi: floa
     U, coarse = _level(n, Bi, delta, 8, 8)
     _, fine = _level(n, Bi, delta, 16, 8)
     assert fine.res.status in SOLVED
-    ex = nesting.excess(coarse.disc, coarse.res.y, fine.disc, fine.res.y, n, Bi, U)
+    ex = nesting.excess(fine.disc, fine.res.y, [(coarse.disc, coarse.res.y)], n, Bi, U)
     assert ex <= fine.res.gap + 1e-12
 
 
@@ -62,8 +62,8 @@ def test_excess_sees_a_point_that_is_not_the_minimiser() -> None:
     U, lv = _level(n, Bi, 0.7, 12, 12)
     rng = np.random.default_rng(1)
     bumped = lv.res.y + 1e-2 * np.max(np.abs(lv.res.y)) * rng.standard_normal(lv.res.y.size)
-    assert nesting.excess(lv.disc, lv.res.y, lv.disc, bumped, n, Bi, U) > 10 * lv.res.gap
-    assert nesting.excess(lv.disc, bumped, lv.disc, lv.res.y, n, Bi, U) < 0.0
+    assert nesting.excess(lv.disc, bumped, [(lv.disc, lv.res.y)], n, Bi, U) > 10 * lv.res.gap
+    assert nesting.excess(lv.disc, lv.res.y, [(lv.disc, bumped)], n, Bi, U) < 0.0
 
 
 def test_prolong_refuses_grids_of_different_extent() -> None:

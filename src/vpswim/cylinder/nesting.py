@@ -64,14 +64,17 @@ def prolong(coarse: Discretisation, y: np.ndarray, fine: Discretisation,
     return full if fine.unknowns is None else full[fine.unknowns]
 
 
-def excess(coarse: Discretisation, y_coarse: np.ndarray, fine: Discretisation,
-           y_fine: np.ndarray, n: float, Bi: float, U: tuple[float, float]) -> float:
-    """(J_fine(y_fine) - J_fine(P y_coarse)) / J_fine(P y_coarse).
+def excess(fine: Discretisation, y_fine: np.ndarray,
+           coarser: list[tuple[Discretisation, np.ndarray]], n: float, Bi: float,
+           U: tuple[float, float]) -> float:
+    """(J_fine(y_fine) - B) / B, B the least J_fine of the ``coarser`` (grid, unknowns)
+    solutions prolonged onto ``fine``.
 
     Positive: the fine solve is above a feasible point of its own program by that share, so
-    it is not the fine grid's minimiser. Negative or zero says nothing against it.
+    it is not the fine grid's minimiser. Negative or zero says nothing against it. Every
+    coarser level counts, since a coarser level that is itself off gives a weak bound.
     """
-    bound = objective(fine, prolong(coarse, y_coarse, fine, U), n, Bi, U)
+    bound = min(objective(fine, prolong(disc, y, fine, U), n, Bi, U) for disc, y in coarser)
     return (objective(fine, y_fine, n, Bi, U) - bound) / bound
 
 
