@@ -215,9 +215,10 @@ def assess(rec: dict) -> dict | None:
     out["certified"] = certified(ref)
     if rec.get("alg2"):
         a = rec["alg2"]
+        # rounding allowed on |F| (F_z = 0 exactly at pi/2 for conic, ~1e-16 for ALG2)
         out["alg2_within"] = bool(a["converged"]) and all(
             abs(a[c] - F[c]) <= F[f"{c}_error"] + np.nan_to_num(a[f"{c}_error"])
-            for c in ("Fx", "Fz"))
+            + 1e-12 * size for c in ("Fx", "Fz"))
     return out
 
 
