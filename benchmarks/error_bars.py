@@ -49,7 +49,8 @@ itself where it is at least 5 % of |F|); a reference whose grids did not all sol
 R and within ``conic.GAP_TOL``, or one of whose levels is *refuted* by the discrete minimum
 principle (its J_h above that of a coarser level prolonged onto it by more than its
 own duality gap, :mod:`vpswim.cylinder.nesting`: it is not its grid's minimiser), is flagged
-and counted, and the bars are also counted over the certified references alone. The
+and counted, and the bars are also counted over the certified references alone (a
+reference logged before the check is counted as unchecked, not as refuted). The
 default's own three levels are re-solved on its R and checked the same way (``DEFAULT LEVEL
 REFUTED``). ``--recheck REGIMES`` solves the logged references of those regimes again where
 they lack the check. With ``--alg2``, ALG2 (``method="alg2"``,
@@ -188,9 +189,9 @@ def solve_point(task: tuple) -> dict:
 
 def certified(ref: dict) -> bool:
     """Whether every reference grid solved, inside R, within ``conic.GAP_TOL``, and no level
-    is refuted by the coarser ones (a record without that check counts as refuted)."""
+    is refuted by the coarser ones (a record logged before that check is not refuted)."""
     return (all(st in SOLVED for st in ref["status"]) and ref["inside"]
-            and ref["energy_gap"] <= conic.GAP_TOL and not ref.get("refuted", True))
+            and ref["energy_gap"] <= conic.GAP_TOL and not ref.get("refuted", False))
 
 
 def assess(rec: dict) -> dict | None:
@@ -213,6 +214,7 @@ def assess(rec: dict) -> dict | None:
     out["holds_with_ref"] = out["Fx"]["holds_with_ref"] and out["Fz"]["holds_with_ref"]
     out["goal"] = out["Fx"]["goal"] and out["Fz"]["goal"]
     out["certified"] = certified(ref)
+    out["checked"] = "refuted" in ref
     if rec.get("alg2"):
         a = rec["alg2"]
         # rounding allowed on |F| (F_z = 0 exactly at pi/2 for conic, ~1e-16 for ALG2)
@@ -237,6 +239,7 @@ def line(rec: dict) -> str:
     return (head + " | " + " | ".join(cols) + f" | {'yes' if a['holds'] else 'NO':>4}"
             f" {'yes' if a['holds_with_ref'] else 'NO':>4} {'yes' if a['goal'] else 'no':>4}"
             f" {ref['cpu']:6.0f}" + ("" if a["certified"] else "  REFERENCE UNCERTIFIED")
+            + ("" if a["checked"] else "  (reference levels unchecked)")
             + ("  DEFAULT LEVEL REFUTED" if rec.get("default_levels", {}).get("refuted") else "")
             + ("  TABLE DIFFERS FROM THE SOLVE" if _moved(rec) else "")
             + (f"  alg2 {rec['alg2']['Fx']:.6g}, {rec['alg2']['Fz']:.6g}: "
@@ -267,6 +270,8 @@ def summarise(records: list[dict]) -> dict:
                 "uncertified_references": sum(not a["certified"] for _, a in rated),
                 "refuted_defaults": sum(bool(r.get("default_levels", {}).get("refuted"))
                                         for r, _ in rated),
+                "refuted_references": sum(bool(r["reference"].get("refuted")) for r, _ in rated),
+                "unchecked_references": sum(not a["checked"] for _, a in rated),
                 "holds_certified": [sum(a["holds"] for _, a in rated if a["certified"]),
                                     sum(a["certified"] for _, a in rated)],
                 "effectivity_median": np.median(eff, axis=0).tolist(),
@@ -383,6 +388,8 @@ def main(argv: list[str] | None = None) -> int:
               + (f"  refuted default levels {row['refuted_defaults']}"
                  if row["refuted_defaults"] else "")
               + "  holds at {}/{} certified".format(*row["holds_certified"])
+              + (f" (refuted {row['refuted_references']}, unchecked "
+                 f"{row['unchecked_references']})")
               + (f"  alg2 within bars {row['alg2_within']}" if "alg2_within" in row else ""))
     print(f"goal: bars hold at >= 95 % of the points; accuracy {ABS_GOAL:.1%} of |F| "
           f"({REL_GOAL:.0%} of a component >= {BIG:.0%} of |F|)")
