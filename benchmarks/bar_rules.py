@@ -1,0 +1,168 @@
+"""Which error-bar rule bounds the error? Candidate rules on the default's own levels, against
+the error-bar sample's references.
+
+Usage::
+
+    python benchmarks/bar_rules.py [--points results/benchmarks/error_bars.points.jsonl]
+                                   [--held-out]
+
+``benchmarks/error_bars.py`` logs, per sample point, the default preset's three levels
+(40, 20, 10 cells, re-solved on the default's R) and a reference two refinements finer. This
+script recomputes the value and bar of each component from those levels under each rule
+below and counts, per regime and overall, the points where |F - F_ref| <= bar (both
+components), over the points whose reference is certified (every level solved, inside R,
+within ``conic.GAP_TOL`` and not refuted by the nested-level check) and whose default levels
+are not refuted. It also prints the median bar relative to the ``current`` rule: the price
+of the rule. The deep window (the linear response, not Richardson) is left out.
+
+Rules, with d1 = f_N - f_N/2, d2 = f_N/2 - f_N/4 and p the observed order:
+
+- ``current``: ``conic.richardson`` (the order clipped to ``conic.ORDER_RANGE`` for the
+  value, the bar at the clipped or the observed order, whichever is larger; the spread of
+  the levels where they are not monotone or their differences grow);
+- ``order_cap``: ``current``, but the bar is at least the error the coarser pair predicts for
+  the finest level at the fastest order allowed, |d2| / (2^p_hi (2^p_hi - 1)), p_hi the top
+  of ``conic.ORDER_RANGE``: a d1 that fell faster than any order the discretisation has is
+  taken for a crossing, not for convergence;
+- ``slow_order``: ``current``, but the bar is at least what the coarser pair predicts for the
+  finest level at the slowest order admitted, |d2| / (2^p_lo (2^p_lo - 1)), p_lo the bottom of
+  ``conic.ORDER_RANGE``;
+- ``twice``: ``current`` with the bar doubled;
+- ``last_move``: ``current``, with the bar at least |d1| (the correction at order 1);
+- ``last_move_slow``: the larger of ``last_move`` and ``slow_order``.
+
+The rules other than ``current`` were written after looking at the points logged before
+``error_bars.py`` recorded the default's levels; ``--held-out`` counts only the points whose
+first logged record already has them, a sample the rules were not written on.
+
+It checks first that ``current`` reproduces the tabulated value of every point it counts
+(by 1e-9 of |F|), i.e. that the logged levels are the table's. The counts go to
+results/benchmarks/bar_rules.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable
+
+import numpy as np
+from _output import write_result
+from _sample import REGIMES
+from error_bars import certified
+
+from vpswim.cylinder import conic
+
+Rule = Callable[[np.ndarray], tuple[float, float]]
+
+
+def current(f: np.ndarray) -> tuple[float, float]:
+    value, _, bar = conic.richardson(f)
+    return value, bar
+
+
+def order_cap(f: np.ndarray) -> tuple[float, float]:
+    value, bar = current(f)
+    p_hi = conic.ORDER_RANGE[1]
+    return value, max(bar, abs(f[1] - f[2]) / (2.0**p_hi * (2.0**p_hi - 1.0)))
+
+
+def slow_order(f: np.ndarray) -> tuple[float, float]:
+    value, bar = current(f)
+    p_lo = conic.ORDER_RANGE[0]
+    return value, max(bar, abs(f[1] - f[2]) / (2.0**p_lo * (2.0**p_lo - 1.0)))
+
+
+def twice(f: np.ndarray) -> tuple[float, float]:
+    value, bar = current(f)
+    return value, 2.0 * bar
+
+
+def last_move(f: np.ndarray) -> tuple[float, float]:
+    value, bar = current(f)
+    return value, max(bar, abs(f[0] - f[1]))
+
+
+def last_move_slow(f: np.ndarray) -> tuple[float, float]:
+    value, bar = last_move(f)
+    return value, max(bar, slow_order(f)[1])
+
+
+RULES: dict[str, Rule] = {"current": current, "order_cap": order_cap, "slow_order": slow_order,
+                          "twice": twice, "last_move": last_move,
+                          "last_move_slow": last_move_slow}
+
+
+def usable(rec: dict) -> bool:
+    """A point with a certified reference and unrefuted default levels, outside the deep
+    window."""
+    ref, levels = rec.get("reference"), rec.get("default_levels")
+    return (rec["regime"] != "deep" and ref is not None and levels is not None
+            and certified(ref) and not levels["refuted"])
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--points", default="results/benchmarks/error_bars.points.jsonl")
+    p.add_argument("--held-out", action="store_true",
+                   help="only points first logged with the default's levels")
+    args = p.parse_args(argv)
+    records, first = {}, {}
+    with open(args.points) as fh:
+        for line in fh:
+            try:
+                rec = json.loads(line)
+            except json.JSONDecodeError:
+                continue
+            key = (rec["n"], rec["Bi"], rec["delta"])
+            records[key] = rec
+            first.setdefault(key, "default_levels" in rec)
+    points = [rec for key, rec in records.items()
+              if usable(rec) and (first[key] or not args.held_out)]
+    rows: dict[str, dict[str, list]] = {}
+    for rec in points:
+        ref, F = rec["reference"], rec["default"]
+        levels = np.array(rec["default_levels"]["levels"])
+        size = math.hypot(ref["Fx"], ref["Fz"])
+        base = {}
+        for rule_name, rule in RULES.items():
+            holds, bars = True, []
+            for k, c in enumerate(("Fx", "Fz")):
+                value, bar = rule(levels[:, 2 + k])
+                if rule_name == "current" and abs(value - F[c]) > 1e-9 * size:
+                    sys.exit(f"the logged levels of {rec['n'], rec['Bi'], rec['delta']} do not "
+                             f"give the tabulated {c}: {value} against {F[c]}")
+                holds &= abs(value - ref[c]) <= bar
+                bars.append(bar)
+            base.setdefault(rule_name, bars)
+            ratio = [b / c for b, c in zip(bars, base["current"], strict=True) if c > 0]
+            for name in (rec["regime"], "all"):
+                row = rows.setdefault(name, {}).setdefault(rule_name, [])
+                row.append((holds, ratio))
+    print(f"{len(points)} usable points of {len(records)} logged "
+          "(certified reference, unrefuted default levels, not deep"
+          f"{'; held out' if args.held_out else ''})")
+    print(f"{'regime':>10} " + " ".join(f"{r:>15}" for r in RULES))
+    out = {}
+    for name in (*REGIMES, "all"):
+        if name not in rows:
+            continue
+        cells, out[name] = [], {}
+        for rule_name in RULES:
+            got = rows[name][rule_name]
+            held = sum(h for h, _ in got)
+            ratios = [x for _, r in got for x in r]
+            med = float(np.median(ratios)) if ratios else math.nan
+            out[name][rule_name] = {"holds": held, "points": len(got), "bar_ratio_median": med}
+            cells.append(f"{held:>2}/{len(got):<2} x{med:5.2f}")
+        print(f"{name:>10} " + " ".join(f"{c:>15}" for c in cells))
+    print("cells: points whose bars hold / points, and the median bar over the current rule's")
+    write_result(__file__, {"points": len(points), "held_out": args.held_out,
+                            "rules": list(RULES), "regimes": out})
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
