@@ -52,8 +52,9 @@ own duality gap, :mod:`vpswim.cylinder.nesting`: it is not its grid's minimiser)
 and counted, and the bars are also counted over the certified references alone (a
 reference logged before the check is counted as unchecked, not as refuted). The
 default's own three levels are re-solved on its R and checked the same way (``DEFAULT LEVEL
-REFUTED``). ``--recheck REGIMES`` solves the logged references of those regimes again where
-they lack the check. With ``--alg2``, ALG2 (``method="alg2"``,
+REFUTED``; not in the deep window, where the default is the linear response).
+``--recheck REGIMES`` solves the logged references of those regimes again where they lack
+the check. With ``--alg2``, ALG2 (``method="alg2"``,
 ``default``) is solved at up to 8 points of Bi <= 64 and compared with the conic value
 within the two solvers' combined bars (ALG2 gives none, NaN, which counts as 0; a point
 where ALG2 does not converge counts as outside). With ``--table``, a point whose tabulated
@@ -175,7 +176,7 @@ def solve_point(task: tuple) -> dict:
         else:
             mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS) if name == "deep" else sol
             rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
-    if "default_levels" not in rec and rec.get("reference") is not None:
+    if name != "deep" and "default_levels" not in rec and rec.get("reference") is not None:
         mapping = conic.solve(n, Bi, delta).grid
         rec["default_levels"] = {k: v for k, v in reference(n, Bi, delta, mapping,
                                                             mapping["ntheta"]).items()
@@ -348,7 +349,7 @@ def main(argv: list[str] | None = None) -> int:
         if prior is not None and not _same_reference(prior, args):
             prior = None
         checked = prior is not None and (prior["reference"] is None or (
-            "default_levels" in prior
+            ("default_levels" in prior or pt[0] == "deep")
             and (pt[0] not in args.recheck or "excess" in prior["reference"])))
         if prior is not None and pt[0] in args.recheck and "excess" not in (
                 prior["reference"] or {"excess": None}):
