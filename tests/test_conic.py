@@ -180,7 +180,7 @@ def test_outer_radius_hugs_the_window_sheath() -> None:
 def test_force_angle_does_not_overshoot_at_the_window_edge() -> None:
     """n = 1/2, Bi = 4096: across the window's outer edge (s = alpha_n Bi^(2/(n+1)) delta =
     4.3 ... 50) |Fx/Fz| rises monotonically to its plateau (figure 8), within the solutions'
-    own error bars (at n = 1/2 and Bi >= 2048 no grid finer than the default's can be solved
+    own error bars (at n = 1/2 and Bi >= 4096 no grid finer than the default's can be solved
     there, docs/validation.md; a single coarse grid there moves by 10 % when its nodes move
     by an ulp).
     With R set from the probe's thin sheath (R = 1.01) delta = 1.15e-5 gave 4.38 against
