@@ -12,30 +12,30 @@ script recomputes the value and bar of each component from those levels under ea
 below and counts, per regime and overall, the points where |F - F_ref| <= bar (both
 components), over the points whose reference is certified (every level solved, inside R,
 within ``conic.GAP_TOL`` and not refuted by the nested-level check) and whose default levels
-are not refuted. It also prints the median bar relative to the ``current`` rule: the price
-of the rule. The deep window (the linear response, not Richardson) is left out.
+are not refuted. It also prints the median bar relative to the ``no_floor`` rule: the
+price of the rule. The deep window (the linear response, not Richardson) is left out.
 
 Rules, with d1 = f_N - f_N/2, d2 = f_N/2 - f_N/4 and p the observed order:
 
-- ``current``: ``conic.richardson`` (the order clipped to ``conic.ORDER_RANGE`` for the
-  value, the bar at the clipped or the observed order, whichever is larger; the spread of
-  the levels where they are not monotone or their differences grow);
-- ``order_cap``: ``current``, but the bar is at least the error the coarser pair predicts for
-  the finest level at the fastest order allowed, |d2| / (2^p_hi (2^p_hi - 1)), p_hi the top
-  of ``conic.ORDER_RANGE``: a d1 that fell faster than any order the discretisation has is
-  taken for a crossing, not for convergence;
-- ``slow_order``: ``current``, but the bar is at least what the coarser pair predicts for the
-  finest level at the slowest order admitted, |d2| / (2^p_lo (2^p_lo - 1)), p_lo the bottom of
-  ``conic.ORDER_RANGE``;
-- ``twice``: ``current`` with the bar doubled;
-- ``last_move``: ``current``, with the bar at least |d1| (the correction at order 1);
-- ``last_move_slow``: the larger of ``last_move`` and ``slow_order``.
+- ``no_floor``: the rule before the slow-order floor: the order clipped to
+  ``conic.ORDER_RANGE`` for the value, the bar at the clipped or the observed order,
+  whichever is larger; the spread of the levels where they are not monotone or their
+  differences grow;
+- ``order_cap``: ``no_floor``, but the bar is at least the error the coarser pair predicts
+  for the finest level at the fastest order allowed, |d2| / (2^p_hi (2^p_hi - 1)), p_hi the
+  top of ``conic.ORDER_RANGE``;
+- ``current``: ``conic.richardson``, which is ``no_floor`` with the bar at least what the
+  coarser pair predicts for the finest level at the slowest order admitted,
+  |d2| / (2^p_lo (2^p_lo - 1)), p_lo the bottom of ``conic.ORDER_RANGE``;
+- ``twice``: ``no_floor`` with the bar doubled;
+- ``last_move``: ``no_floor``, with the bar at least |d1| (the correction at order 1);
+- ``last_move_slow``: the larger of ``last_move`` and ``current``.
 
-The rules other than ``current`` were written after looking at the points logged before
+The rules other than ``no_floor`` were written after looking at the points logged before
 ``error_bars.py`` recorded the default's levels; ``--held-out`` counts only the points whose
 first logged record already has them, a sample the rules were not written on.
 
-It checks first that ``current`` reproduces the tabulated value of every point it counts
+It checks first that every rule reproduces the tabulated value of every point it counts
 (by 1e-9 of |F|), i.e. that the logged levels are the table's. The counts go to
 results/benchmarks/bar_rules.json.
 """
@@ -63,34 +63,36 @@ def current(f: np.ndarray) -> tuple[float, float]:
     return value, bar
 
 
+def no_floor(f: np.ndarray) -> tuple[float, float]:
+    value, order, _ = conic.richardson(f)
+    d1, d2 = f[0] - f[1], f[1] - f[2]
+    if math.isinf(order):
+        return value, float(np.ptp(f))
+    return value, abs(d1) / (2.0 ** min(order, math.log2(d2 / d1)) - 1.0)
+
+
 def order_cap(f: np.ndarray) -> tuple[float, float]:
-    value, bar = current(f)
+    value, bar = no_floor(f)
     p_hi = conic.ORDER_RANGE[1]
     return value, max(bar, abs(f[1] - f[2]) / (2.0**p_hi * (2.0**p_hi - 1.0)))
 
 
-def slow_order(f: np.ndarray) -> tuple[float, float]:
-    value, bar = current(f)
-    p_lo = conic.ORDER_RANGE[0]
-    return value, max(bar, abs(f[1] - f[2]) / (2.0**p_lo * (2.0**p_lo - 1.0)))
-
-
 def twice(f: np.ndarray) -> tuple[float, float]:
-    value, bar = current(f)
+    value, bar = no_floor(f)
     return value, 2.0 * bar
 
 
 def last_move(f: np.ndarray) -> tuple[float, float]:
-    value, bar = current(f)
+    value, bar = no_floor(f)
     return value, max(bar, abs(f[0] - f[1]))
 
 
 def last_move_slow(f: np.ndarray) -> tuple[float, float]:
     value, bar = last_move(f)
-    return value, max(bar, slow_order(f)[1])
+    return value, max(bar, current(f)[1])
 
 
-RULES: dict[str, Rule] = {"current": current, "order_cap": order_cap, "slow_order": slow_order,
+RULES: dict[str, Rule] = {"no_floor": no_floor, "order_cap": order_cap, "current": current,
                           "twice": twice, "last_move": last_move,
                           "last_move_slow": last_move_slow}
 
@@ -131,13 +133,13 @@ def main(argv: list[str] | None = None) -> int:
             holds, bars = True, []
             for k, c in enumerate(("Fx", "Fz")):
                 value, bar = rule(levels[:, 2 + k])
-                if rule_name == "current" and abs(value - F[c]) > 1e-9 * size:
+                if abs(value - F[c]) > 1e-9 * size:
                     sys.exit(f"the logged levels of {rec['n'], rec['Bi'], rec['delta']} do not "
                              f"give the tabulated {c}: {value} against {F[c]}")
                 holds &= abs(value - ref[c]) <= bar
                 bars.append(bar)
             base.setdefault(rule_name, bars)
-            ratio = [b / c for b, c in zip(bars, base["current"], strict=True) if c > 0]
+            ratio = [b / c for b, c in zip(bars, base["no_floor"], strict=True) if c > 0]
             for name in (rec["regime"], "all"):
                 row = rows.setdefault(name, {}).setdefault(rule_name, [])
                 row.append((holds, ratio))
@@ -158,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
             out[name][rule_name] = {"holds": held, "points": len(got), "bar_ratio_median": med}
             cells.append(f"{held:>2}/{len(got):<2} x{med:5.2f}")
         print(f"{name:>10} " + " ".join(f"{c:>15}" for c in cells))
-    print("cells: points whose bars hold / points, and the median bar over the current rule's")
+    print("cells: points whose bars hold / points, and the median bar over no_floor's")
     write_result(__file__, {"points": len(points), "held_out": args.held_out,
                             "rules": list(RULES), "regimes": out})
     return 0

@@ -197,13 +197,16 @@ def test_force_angle_does_not_overshoot_at_the_window_edge() -> None:
 
 
 def test_richardson_extrapolates_only_monotone_levels() -> None:
-    """f = 1 + h^2 on h = 1, 2, 4 is extrapolated exactly (order 2, error estimate = the
-    correction); f = 1 + h on h = 1, 2, 4 (order 1, below ORDER_RANGE) is extrapolated at
-    the clipped order but its error bar is the first-order correction, which bounds the
-    true error; a sequence that is not monotone, or whose differences grow, is returned
-    unextrapolated with the spread of its levels as its error estimate."""
+    """f = 1 + h^2 on h = 1, 2, 4 is extrapolated exactly (order 2); its error estimate is
+    what the coarser difference 12 predicts for the finest level at the slowest admitted
+    order 1.5, 12 / (2^1.5 (2^1.5 - 1)), above the correction 1; f = 1 + h on h = 1, 2, 4
+    (order 1, below ORDER_RANGE) is extrapolated at the clipped order but its error bar is
+    the first-order correction, which bounds the true error; a sequence that is not
+    monotone, or whose differences grow, is returned unextrapolated with the spread of its
+    levels as its error estimate."""
     value, order, error = conic.richardson(np.array([2.0, 5.0, 17.0]))
-    assert (value, order, error) == pytest.approx((1.0, 2.0, 1.0))
+    slow = 2.0 ** conic.ORDER_RANGE[0]
+    assert (value, order, error) == pytest.approx((1.0, 2.0, 12.0 / (slow * (slow - 1.0))))
     value, order, error = conic.richardson(np.array([2.0, 3.0, 5.0]))
     assert order == conic.ORDER_RANGE[0]
     assert error == pytest.approx(1.0) and error >= abs(value - 1.0)

@@ -56,7 +56,8 @@ QUADRATURE = "diagonal"
 #: grid's program (tests/test_conic.py); "diagonal" is not, on a half grid.
 FORE_AFT_QUADRATURE = "quarter"
 #: Richardson extrapolation from three nested grids: the observed order clipped to
-#: ORDER_RANGE (benchmarks/preset_accuracy.py).
+#: ORDER_RANGE (benchmarks/preset_accuracy.py); its lower end also floors the error bar
+#: (benchmarks/bar_rules.py).
 ORDER_RANGE = (1.5, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson`` adds the
 #: 1/2 and 1/4 grids on the same R (errors: benchmarks/cylinder.py, preset_accuracy.py).
@@ -397,11 +398,14 @@ def richardson(f: np.ndarray) -> tuple[float, float, float]:
 
     Where the differences shrink (the levels are in the asymptotic range) the observed
     order p = log2((f_N/4 - f_N/2) / (f_N/2 - f_N)) is clipped to ORDER_RANGE for the
-    value, and the error estimate is the correction at the clipped order or at the
-    observed one, whichever is larger (an order never counts for more than was
-    observed). Where the levels are not monotone, or their differences do not shrink,
-    nothing is extrapolated: the value is f_N, the order inf and the error estimate the
-    spread of the three levels.
+    value, and the error estimate is the largest of the correction at the clipped order, at
+    the observed one (an order never counts for more than was observed), and what the
+    coarser difference predicts for the finest level at the slowest order admitted,
+    |f_N/2 - f_N/4| / (2^p_lo (2^p_lo - 1)): a last difference that fell faster than any
+    order in ORDER_RANGE is taken for a crossing, not for convergence
+    (benchmarks/bar_rules.py). Where the levels are not monotone, or their differences do
+    not shrink, nothing is extrapolated: the value is f_N, the order inf and the error
+    estimate the spread of the three levels.
     """
     d1, d2 = f[0] - f[1], f[1] - f[2]
     if d1 * d2 <= 0.0 or abs(d2) <= abs(d1):
@@ -409,8 +413,10 @@ def richardson(f: np.ndarray) -> tuple[float, float, float]:
     observed = math.log2(d2 / d1)
     p = float(np.clip(observed, *ORDER_RANGE))
     correction = d1 / (2.0**p - 1.0)
+    slow = 2.0 ** ORDER_RANGE[0]
     return (float(f[0] + correction), p,
-            float(abs(d1) / (2.0 ** min(p, observed) - 1.0)))
+            max(float(abs(d1) / (2.0 ** min(p, observed) - 1.0)),
+                float(abs(d2) / (slow * (slow - 1.0)))))
 
 
 def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _Level,
