@@ -496,3 +496,25 @@ def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> 
     assert ratio == pytest.approx(0.01, rel=1e-6)
     assert deep[0].D == pytest.approx(-(deep[0].Fx * math.sin(d_c / 4) + deep[0].Fz
                                         * math.cos(d_c / 4)), rel=1e-14)
+
+
+def test_a_refuted_level_is_re_solved_and_then_not_certified(monkeypatch) -> None:
+    """The default's levels are checked by the discrete minimum principle: at an ordinary
+    point no level is refuted; a finest level pushed off its minimiser (every solve of it
+    perturbed) is re-solved tighter, and when it is still above the prolonged coarser levels
+    the point is not certified and says why."""
+    sol = _solve(1.0, 10.0, 0.6, resolution="default")
+    assert sol.converged and sol.grid["refutation"] <= 0.0
+    real = conic.solve_program
+
+    def perturbed(disc, *args, **kwargs):
+        res = real(disc, *args, **kwargs)
+        if disc.r.size - 1 == conic.PRESETS["default"]["nr"]:
+            res.y = res.y + 0.05 * np.max(np.abs(res.y))
+        return res
+
+    monkeypatch.setattr(conic, "solve_program", perturbed)
+    bad = _solve(1.0, 10.0, 0.6, resolution="default")
+    assert bad.grid["refutation"] > 0.0
+    assert not bad.converged and "refuted" in bad.reason
+    assert bad.grid["solves"] > sol.grid["solves"]

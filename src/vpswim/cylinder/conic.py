@@ -36,7 +36,7 @@ from scipy import optimize
 
 from vpswim._checks import require_choice, require_range
 from vpswim.asymptotics.cylinder import axial_plug_radius_thin_gap, window_coordinate
-from vpswim.cylinder import axial, linear_window, yield_surface
+from vpswim.cylinder import axial, linear_window, nesting, yield_surface
 from vpswim.cylinder.conic_discrete import Discretisation, build, restrict, unfold
 from vpswim.cylinder.conic_program import SOLVED, ConicResult, solve_program
 from vpswim.cylinder.solution import CylinderSolution
@@ -292,6 +292,15 @@ def _gap_tol(U: tuple[float, float], Fx: float, D: float) -> float | None:
     return WINDOW_GAP_TOL if 0.0 < abs(Fx * U[0]) < SIGMA_TIGHT * D else None
 
 
+def refutation(levels: list[_Level], n: float, Bi: float, U: tuple[float, float]) -> float:
+    """The largest excess of a level's J_h over the coarser levels prolonged onto it, less
+    that level's own duality gap (:func:`vpswim.cylinder.nesting.excess`): positive, and a
+    level is provably not its grid's minimiser. ``levels`` run from the finest, on one R."""
+    return max(nesting.excess(level.disc, level.res.y,
+                              [(lv.disc, lv.res.y) for lv in levels[k + 1:]], n, Bi, U)
+               - level.res.gap for k, level in enumerate(levels[:-1]))
+
+
 def solve(
     n: float,
     Bi: float,
@@ -332,8 +341,10 @@ def solve(
         ``grid`` records R, the grid, and for extrapolating presets each level's
         (cells, Fx, Fz, D), the observed orders and the error estimates (the size of
         the Richardson correction). ``converged`` means every Clarabel solve ended
-        Solved/AlmostSolved, the yielded zone stays inside R and the energy gap
-        (of the finest grid) is at most GAP_TOL; it does not certify the
+        Solved/AlmostSolved, the yielded zone stays inside R, the energy gap
+        (of the finest grid) is at most GAP_TOL and no Richardson level lies above the
+        coarser ones prolonged onto it by more than its own duality gap (:func:`refutation`;
+        a refuted solve is re-solved as one above GAP_TOL is); it does not certify the
         discretisation error (``Fx_error``, ``Fz_error`` estimate that).
     """
     if isinstance(resolution, str) and 0.0 < delta < linear_window.overlap_angle(n, Bi):
@@ -370,12 +381,13 @@ def solve(
             coarse.append(_run(n, Bi, U, R, {**spec, "nr": spec["nr"] // k,
                                              "ntheta": spec["ntheta"] // k}, tols))
         levels += coarse
-    sol = _solution(n, Bi, delta, U, fine, coarse, R, spec, tols)
+    refuted = refutation([fine, *coarse], n, Bi, U) if coarse else -math.inf
+    sol = _solution(n, Bi, delta, U, fine, coarse, R, spec, tols, refuted)
     sol.iterations = sum(lv.res.iterations for lv in levels)
     sol.grid["solves"] = len(levels)
-    if sol.energy_gap > GAP_TOL and tol > MIN_TOL:
-        log.info("conic: energy gap %.1e at tol %.0e, re-solving tighter with refinement",
-                 sol.energy_gap, tol)
+    if (sol.energy_gap > GAP_TOL or refuted > 0.0) and tol > MIN_TOL:
+        log.info("conic: energy gap %.1e, refutation %.1e at tol %.0e, re-solving tighter "
+                 "with refinement", sol.energy_gap, refuted, tol)
         again = solve(n, Bi, delta, resolution=resolution, tol=tol / 10.0, warm_start=warm_start,
                       refine=True)
         again.iterations += sol.iterations
@@ -421,7 +433,7 @@ def richardson(f: np.ndarray) -> tuple[float, float, float]:
 
 def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _Level,
               coarse: list[_Level], R: float, spec: dict,
-              tols: tuple[float, float | None, bool | None]
+              tols: tuple[float, float | None, bool | None], refuted: float
               ) -> CylinderSolution:
     """Assemble the solution; with ``coarse`` (the same R, 1/2 and 1/4 of the cells)
     Fx and Fz are Richardson-extrapolated where their levels are monotone, and each
@@ -440,6 +452,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         grid_extra = {"richardson_orders": [None if math.isinf(p) else p for p in (px, pz)],
                       "levels": [[lv.disc.r.size - 1, float(lv.res.F[0]), float(lv.res.F[1]),
                                   lv.D] for lv in seq],
+                      "refutation": refuted,
                       "Fx_unextrapolated": float(F[0]), "Fz_unextrapolated": float(F[1]),
                       "Fx_error_estimate": ex, "Fz_error_estimate": ez}
         F = np.array([Fx_r, Fz_r])
@@ -458,13 +471,17 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     inside = fine.inside
     gap_ok = energy_gap <= GAP_TOL
     residual = max(lv.res.gap for lv in (fine, *coarse))
-    converged = solved and inside and gap_ok
+    minimal = refuted <= 0.0
+    converged = solved and inside and gap_ok and minimal
     if not solved:
         reason = f"clarabel status {', '.join(statuses)}"
     elif not inside:
         reason = "yielded zone reaches the outer radius"
     elif not gap_ok:
         reason = f"energy gap {energy_gap:.1e} above tolerance"
+    elif not minimal:
+        reason = (f"a level is refuted by the coarser ones prolonged onto it (J_h above "
+                  f"theirs by {refuted:.1e} beyond its gap)")
     else:
         reason = f"clarabel {res.status}: duality gap {res.gap:.1e}, energy gap {energy_gap:.1e}"
     return CylinderSolution(
