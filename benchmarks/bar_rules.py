@@ -63,16 +63,18 @@ def current(f: np.ndarray) -> tuple[float, float]:
     return value, bar
 
 
-def order_cap(f: np.ndarray) -> tuple[float, float]:
+def floored(f: np.ndarray, p: float) -> tuple[float, float]:
+    """``current``, with the bar at least what d2 predicts for the finest level at order p."""
     value, bar = current(f)
-    p_hi = conic.ORDER_RANGE[1]
-    return value, max(bar, abs(f[1] - f[2]) / (2.0**p_hi * (2.0**p_hi - 1.0)))
+    return value, max(bar, abs(f[1] - f[2]) / (2.0**p * (2.0**p - 1.0)))
+
+
+def order_cap(f: np.ndarray) -> tuple[float, float]:
+    return floored(f, conic.ORDER_RANGE[1])
 
 
 def slow_order(f: np.ndarray) -> tuple[float, float]:
-    value, bar = current(f)
-    p_lo = conic.ORDER_RANGE[0]
-    return value, max(bar, abs(f[1] - f[2]) / (2.0**p_lo * (2.0**p_lo - 1.0)))
+    return floored(f, conic.ORDER_RANGE[0])
 
 
 def twice(f: np.ndarray) -> tuple[float, float]:

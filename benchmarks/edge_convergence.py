@@ -61,21 +61,23 @@ def solve_sequence(task: tuple) -> list[dict]:
     n, Bi, delta, R0, g, order = task
     U = (math.sin(delta), math.cos(delta))
     R = 1.0 + g * (R0 - 1.0)
-    records, coarser = [], []
+    records, solved = [], []
     for nr, ntheta in order:
         spec = {**conic.PRESETS["default"], "nr": nr, "ntheta": ntheta}
         t0 = time.process_time()
         level = conic._run(n, Bi, U, R, spec, (conic.default_tol(n, delta),
                                                conic.WINDOW_GAP_TOL, None))
-        ex = (nesting.excess(level.disc, level.res.y, coarser, n, Bi, U) if coarser
-              else math.nan)
-        coarser.append((level.disc, level.res.y))
+        solved.append((level.disc, level.res.y))
         records.append({
             "n": n, "Bi": Bi, "delta": delta, "grow": g, "nr": nr, "ntheta": ntheta, "R": R,
             "Fx": float(level.res.F[0]), "Fz": float(level.res.F[1]),
             "r_y": float(np.max(level.r_y)) if level.inside else math.nan,
-            "status": level.res.status, "gap": float(level.res.gap), "excess": ex,
-            "refuted": bool(ex > level.res.gap), "cpu_s": time.process_time() - t0})
+            "status": level.res.status, "gap": float(level.res.gap),
+            "cpu_s": time.process_time() - t0})
+    # nesting.excesses runs from the finest; the first (coarsest) grid has nothing to check
+    excess = [math.nan, *reversed(nesting.excesses(solved[::-1], n, Bi, U))]
+    for rec, ex in zip(records, excess, strict=True):
+        rec.update(excess=ex, refuted=bool(ex > rec["gap"]))
     return records
 
 

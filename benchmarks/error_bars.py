@@ -134,9 +134,7 @@ def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> d
     (Fx, px, ex), (Fz, pz, ez) = (conic.richardson(np.array([lv.res.F[c] for lv in levels]))
                                   for c in (0, 1))
     # each level against the coarser ones prolonged onto it (vpswim.cylinder.nesting)
-    excess = [nesting.excess(level.disc, level.res.y,
-                             [(lv.disc, lv.res.y) for lv in levels[k + 1:]], n, Bi, U)
-              for k, level in enumerate(levels[:-1])]
+    excess = nesting.excesses([(lv.disc, lv.res.y) for lv in levels], n, Bi, U)
     return {"Fx": Fx, "Fz": Fz, "Fx_est": ex, "Fz_est": ez, "excess": excess,
             "refuted": any(e > lv.res.gap for e, lv in zip(excess, levels, strict=False)),
             "orders": [None if math.isinf(p) else p for p in (px, pz)],
@@ -157,10 +155,12 @@ def solve_point(task: tuple) -> dict:
     The reference and ALG2 solve of ``prior`` (a logged record of the point) are kept
     where it has them at the same reference cells."""
     name, n, Bi, delta, tabulated, cells, sigma_min, alg2, prior = task
+    sol = None
     if prior is not None:
         rec = {**prior, "default": tabulated or prior["solved"]}
         if "reference" not in rec:  # --recheck: the reference again, with its certificate
-            rec["reference"] = reference(n, Bi, delta, conic.solve(n, Bi, delta).grid, cells)
+            sol = conic.solve(n, Bi, delta)
+            rec["reference"] = reference(n, Bi, delta, sol.grid, cells)
     else:
         rec = {"regime": name, "n": n, "Bi": Bi, "delta": delta,
                "s": float(window_coordinate(delta, n, Bi))}
@@ -177,7 +177,7 @@ def solve_point(task: tuple) -> dict:
             mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS) if name == "deep" else sol
             rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
     if name != "deep" and "default_levels" not in rec and rec.get("reference") is not None:
-        mapping = conic.solve(n, Bi, delta).grid
+        mapping = (sol or conic.solve(n, Bi, delta)).grid
         rec["default_levels"] = {k: v for k, v in reference(n, Bi, delta, mapping,
                                                             mapping["ntheta"]).items()
                                  if k in ("excess", "refuted", "levels", "status")}

@@ -78,4 +78,12 @@ def excess(fine: Discretisation, y_fine: np.ndarray,
     return (objective(fine, y_fine, n, Bi, U) - bound) / bound
 
 
-__all__ = ["excess", "objective", "prolong", "psi_w"]
+def excesses(levels: list[tuple[Discretisation, np.ndarray]], n: float, Bi: float,
+             U: tuple[float, float]) -> list[float]:
+    """:func:`excess` of each level against all coarser ones; ``levels`` are (grid, unknowns)
+    on one R from the finest, so the list has one entry fewer (none for the coarsest)."""
+    return [excess(disc, y, levels[k + 1:], n, Bi, U)
+            for k, (disc, y) in enumerate(levels[:-1])]
+
+
+__all__ = ["excess", "excesses", "objective", "prolong", "psi_w"]
