@@ -296,9 +296,8 @@ def refutation(levels: list[_Level], n: float, Bi: float, U: tuple[float, float]
     """The largest excess of a level's J_h over the coarser levels prolonged onto it, less
     that level's own duality gap (:func:`vpswim.cylinder.nesting.excess`): positive, and a
     level is provably not its grid's minimiser. ``levels`` run from the finest, on one R."""
-    return max(nesting.excess(level.disc, level.res.y,
-                              [(lv.disc, lv.res.y) for lv in levels[k + 1:]], n, Bi, U)
-               - level.res.gap for k, level in enumerate(levels[:-1]))
+    excess = nesting.excesses([(lv.disc, lv.res.y) for lv in levels], n, Bi, U)
+    return max(ex - level.res.gap for ex, level in zip(excess, levels, strict=False))
 
 
 def solve(
