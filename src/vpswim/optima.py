@@ -14,7 +14,6 @@ optimiser's code has moved from the shipped results' revision.
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import os
 from collections.abc import Mapping
 from functools import cache
@@ -46,16 +45,10 @@ def table_fingerprint(ds) -> str:
 
 @cache
 def optimiser_revision() -> str:
-    """SHA-256 (16 hex digits) of the source of :mod:`vpswim.optimise` and of every vpswim
-    module it imports, transitively, without comments and blank lines (the rule of
-    :func:`vpswim.cylinder.solver_revision`)."""
-    from vpswim.cylinder import _code, _vpswim_imports
+    """The :func:`vpswim.cylinder.source_revision` of :mod:`vpswim.optimise`."""
+    from vpswim.cylinder import source_revision
 
-    digest = hashlib.sha256()
-    for name in sorted(_vpswim_imports("vpswim.optimise")):
-        digest.update(name.encode())
-        digest.update(_code(Path(importlib.util.find_spec(name).origin)).encode())
-    return digest.hexdigest()[:16]
+    return source_revision("vpswim.optimise")
 
 
 #: The settings in a key, as the attributes of :func:`vpswim.optimise.optimum_record` name them.

@@ -105,13 +105,18 @@ def solver_settings(method: str, resolution: str | int) -> dict:
 
 @cache
 def solver_revision(method: str) -> str:
-    """SHA-256 (first 16 hex digits) of the source of ``method``'s module and of every
-    ``vpswim`` module it imports, transitively, without comments and blank lines: any edit to
-    the code a solve runs (or to its docstrings) changes it, so a cached or shipped result
-    made by other code is recognised as stale."""
+    """The :func:`source_revision` of ``method``'s module: any edit to the code a solve runs
+    (or to its docstrings) changes it, so a cached or shipped result made by other code is
+    recognised as stale."""
     require_choice("method", method, tuple(METHODS))
+    return source_revision(METHODS[method])
+
+
+def source_revision(root: str) -> str:
+    """SHA-256 (first 16 hex digits) of the source of module ``root`` and of every ``vpswim``
+    module it imports, transitively, without comments and blank lines."""
     digest = hashlib.sha256()
-    for name in sorted(_vpswim_imports(METHODS[method])):
+    for name in sorted(_vpswim_imports(root)):
         digest.update(name.encode())
         digest.update(_code(Path(importlib.util.find_spec(name).origin)).encode())
     return digest.hexdigest()[:16]
@@ -191,6 +196,7 @@ __all__ = [
     "solve_cylinder",
     "solver_settings",
     "solver_revision",
+    "source_revision",
     "METHODS",
     "DEFAULT_METHOD",
 ]
