@@ -29,7 +29,7 @@ BI_LIMIT = 1e6
 
 
 def limit_forces(delta: float, nr: int, ntheta: int, R: float, Bi: float = BI_LIMIT,
-                 tol: float = 1e-9) -> tuple[float, float, float]:
+                 tol: float = 1e-9, slope: float = math.inf) -> tuple[float, float, float]:
     """(f_x, f_z, the largest tau / Bi on the outermost ring of cells) on one grid.
 
     Parameters
@@ -37,12 +37,15 @@ def limit_forces(delta: float, nr: int, ntheta: int, R: float, Bi: float = BI_LI
     delta
         Motion angle in [0, pi/2].
     nr, ntheta
-        Radial cells (uniform in log r on [1, R]) and azimuthal cells on [0, pi].
+        Radial cells on [1, R] (see ``slope``) and azimuthal cells on [0, pi].
     R
         Outer radius; the flow is at rest there, so R must hold the plastic mechanism
         (the returned stress on the outer ring below 1 says it does).
     Bi, tol
         The Bingham number standing for the limit and Clarabel's tolerance.
+    slope
+        Wall slope d(log r)/ds of the radial mapping (:func:`vpswim.cylinder.conic.radii`):
+        smaller puts thinner cells at the wall; the default, inf, is uniform in log r.
 
     Returns
     -------
@@ -50,7 +53,7 @@ def limit_forces(delta: float, nr: int, ntheta: int, R: float, Bi: float = BI_LI
         -F_x / Bi, -F_z / Bi and max tau / Bi over the outer ring's quadrature points.
     """
     U = (math.sin(delta), math.cos(delta))
-    disc = build(radii(nr, R, math.log(R)), np.linspace(0.0, math.pi, ntheta + 1), "diagonal")
+    disc = build(radii(nr, R, slope), np.linspace(0.0, math.pi, ntheta + 1), "diagonal")
     if delta == 0.0:
         disc = restrict(disc, "axial")
     res = solve_program(disc, 1.0, Bi, U, tol)
