@@ -23,8 +23,9 @@ from vpswim.cylinder.conic import radii, richardson
 from vpswim.cylinder.conic_discrete import build, restrict
 from vpswim.cylinder.conic_program import solve_program
 
-#: The Bingham number standing for the limit: at 1e6 and 1e7 the forces per Bi of one grid
-#: agree to 1e-5 (benchmarks/plastic_limit.py).
+#: The Bingham number standing for the limit: on grids uniform in log r the forces per Bi at
+#: 1e6 and 1e7 agree to 1e-5; grids graded to the wall resolve the viscous layer (A9) left at
+#: 1e6, which adds (2 / Bi)^(1/2) = 0.14 % to f_z(0) (benchmarks/plastic_limit.py --slope 0.2).
 BI_LIMIT = 1e6
 
 
