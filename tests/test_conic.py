@@ -20,9 +20,10 @@ def _solve(n: float, Bi: float, delta: float, resolution: str | int = "coarse"):
 @pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
 @pytest.mark.parametrize("Bi", [1.0, 10.0, 100.0])
 def test_axial_exact(n: float, Bi: float) -> None:
-    """delta = 0 reproduces (A7)-(A8): the drag -2 pi r_p Bi and r_p to within a cell or so."""
+    """The program at delta = 0 (a plain 24^2 grid: the presets return (A8) itself there)
+    reproduces (A7)-(A8): the drag -2 pi r_p Bi and r_p to within a cell or so."""
     exact = axial.axial_solution(n, Bi)
-    sol = _solve(n, Bi, 0.0)
+    sol = _solve(n, Bi, 0.0, resolution=24)
     assert sol.converged, sol.reason
     assert sol.Fz == pytest.approx(exact.Fz, rel=3e-3)
     assert abs(sol.Fx) <= 1e-9 * abs(sol.Fz)
@@ -231,15 +232,24 @@ def test_extrapolated_dissipation_keeps_the_energy_identity() -> None:
 
 
 def test_far_field_axial_drag_against_the_exact_solution() -> None:
-    """n = 2, Bi = 2^-9.5, delta = 0: the default preset's Fz against (A8). Its three levels
-    are not monotone; extrapolated at order 1.5 they were 0.89 % off, the finest is 0.11 %
-    off, and the error estimate covers it."""
+    """n = 2, Bi = 2^-9.5, delta = 0: the program on the default preset's finest grid (40^2,
+    R from the probe: the plug radius is 27) against (A8), 0.11 % off."""
     n, Bi = 2.0, 2.0**-9.5
-    sol = _solve(n, Bi, 0.0, resolution="default")
+    sol = _solve(n, Bi, 0.0, resolution=40)
     exact = axial.axial_solution(n, Bi).Fz
-    assert sol.grid["richardson_orders"][1] is None
     assert sol.Fz == pytest.approx(exact, rel=2e-3)
-    assert sol.Fz_error >= abs(sol.Fz - exact)
+
+
+@pytest.mark.parametrize(("n", "Bi"), [(0.5, 5792.618751480198), (2.0, 2.0**-9.5)])
+def test_presets_return_the_exact_axial_solution_at_delta_zero(n: float, Bi: float) -> None:
+    """delta = 0 is one-dimensional and solved exactly by (A7)-(A8); at n = 1/2, Bi = 2^12.5
+    the full program's levels are refuted by the nested-level check even after the tighter
+    re-solve, so every preset returns (A8) there, certified by its overlap solve."""
+    sol = _solve(n, Bi, 0.0, resolution="default")
+    exact = axial.axial_solution(n, Bi)
+    assert sol.converged, sol.reason
+    assert (sol.Fx, sol.Fz, sol.Fx_error, sol.Fz_error) == (0.0, exact.Fz, 0.0, 0.0)
+    assert np.allclose(sol.r_yield, exact.r_p)
 
 
 def test_grid_convergence_order() -> None:
@@ -286,14 +296,15 @@ def test_window_law_trend(n: float) -> None:
 
 def test_powerlaw_axial_limit() -> None:
     """n < 1, delta = 0: Fz -> -2 pi (1/n - 1)^n as Bi -> 0 (2.8). At Bi = 1e-3 (plug
-    radius 1007) the default preset's F_z is within conic.TAIL_SHARE, the share of the power
-    R may leave out, of the exact axial force (A7)-(A8)."""
+    radius 1007) the program on a plain 96^2 grid, on the R the probe chose, is within
+    conic.TAIL_SHARE, the share of the power R may leave out, of the exact axial force
+    (A7)-(A8)."""
     limit = float(powerlaw_axial_force(0.5))
-    sols = [_solve(0.5, Bi, 0.0) for Bi in (1e-1, 1e-2, 1e-3)]
+    sols = [_solve(0.5, Bi, 0.0, resolution=24) for Bi in (1e-1, 1e-2, 1e-3)]
     errors = [abs(s.Fz / limit - 1.0) for s in sols]
     assert errors[0] > errors[1] > errors[2]
     assert errors[2] < 0.03
-    default = _solve(0.5, 1e-3, 0.0, resolution="default")
+    default = _solve(0.5, 1e-3, 0.0, resolution=96)
     assert default.Fz == pytest.approx(axial.axial_solution(0.5, 1e-3).Fz, rel=conic.TAIL_SHARE)
 
 

@@ -346,7 +346,7 @@ def solve(
         a refuted solve is re-solved as one above GAP_TOL is); it does not certify the
         discretisation error (``Fx_error``, ``Fz_error`` estimate that).
     """
-    if isinstance(resolution, str) and 0.0 < delta < linear_window.overlap_angle(n, Bi):
+    if isinstance(resolution, str) and 0.0 <= delta < linear_window.overlap_angle(n, Bi):
         return linear_window.solve(n, Bi, delta, _overlap(n, Bi, resolution, tol, refine))
     t0 = time.perf_counter()
     tol = default_tol(n, delta) if tol is None else float(tol)

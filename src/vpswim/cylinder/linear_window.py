@@ -43,7 +43,7 @@ DEGREE = 32
 
 def overlap_angle(n: float, Bi: float) -> float:
     """delta_c = min(S_OVERLAP / (alpha_n Bi^(2/(n+1))), DELTA_OVERLAP): the linear
-    response serves 0 < delta < delta_c, the full solve at delta_c measures its error."""
+    response serves 0 <= delta < delta_c, the full solve at delta_c measures its error."""
     return min(S_OVERLAP / float(window_coordinate(1.0, n, Bi)), DELTA_OVERLAP)
 
 
@@ -55,7 +55,8 @@ def _response(n: float, Bi: float) -> tuple[float, float, Callable, Callable, fl
 
 
 def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> CylinderSolution:
-    """Flow and drag at 0 < delta < delta_c from the linear response (App. A.2).
+    """Flow and drag at 0 <= delta < delta_c from the linear response (App. A.2); at
+    delta = 0 it is the exact axial solution (A7)-(A8), with zero error bars.
 
     Parameters
     ----------
