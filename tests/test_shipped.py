@@ -83,7 +83,11 @@ def test_shipped_points_re_solve_within_their_error_bars(table_under_test):
 def test_package_table_has_a_bar_and_a_certificate_at_every_point():
     """The shipped table (the default preset: Richardson or linear-window bars) carries a
     finite, non-negative Fx_error and Fz_error at every point, and the stored forces keep
-    the energy identity D = -F.U (2.20) within the certified gap ``conic.GAP_TOL``."""
+    the energy identity D = -F.U (2.20) within the certified gap ``conic.GAP_TOL``.
+
+    The gap is certified on the finest level, |D_N + F_N.U| <= GAP_TOL D_N, and the stored
+    D = D_N - U.(F - F_N) takes the Richardson correction, which the bars bound: so
+    |D + F.U| <= GAP_TOL (D + |U_x| Fx_error + |U_z| Fz_error)."""
     from vpswim.cylinder import conic
 
     ds = _package_table()
@@ -94,7 +98,9 @@ def test_package_table_has_a_bar_and_a_certificate_at_every_point():
     work = ds["Fx"].values * np.sin(delta) + ds["Fz"].values * np.cos(delta)
     D = ds["D"].values
     assert (ds["converged"].values == 1).all()
-    assert float(np.max(np.abs(D + work) / D)) <= conic.GAP_TOL
+    D_N_max = (D + np.abs(np.sin(delta)) * ds["Fx_error"].values
+               + np.cos(delta) * ds["Fz_error"].values)
+    assert float(np.max(np.abs(D + work) / D_N_max)) <= conic.GAP_TOL
     assert float(np.max(ds["energy_gap"].values)) <= conic.GAP_TOL
 
 
