@@ -5,10 +5,13 @@ Usage::
     python benchmarks/cylinder.py --methods alg2[,conic] [--resolution default]
                                   [--cases n1_Bi10_perp,...] [--no-double]
                                   [--table-sample K [--seed S] [--config config.yaml]]
+                                  [--heaviest K [--table results/table.nc]]
 
 ``--table-sample K`` replaces the fixed case set by K points drawn at random (seed S)
 from the force table of the config: a sample weighted as the table is (half of its Bi
 are below 3, one delta in 30 is pi/2), so its median ratio is the table's typical one.
+``--heaviest K`` takes instead the K points a built table (default: the shipped one) took
+longest to solve, by its ``seconds``: the solves whose memory bounds the table's.
 
 For each case and method it prints iterations, seconds, Fx, Fz, the energy
 gap, the peak resident memory of the process that ran the solve (each solve runs
@@ -38,10 +41,13 @@ import statistics
 import sys
 import time
 
+import numpy as np
 import yaml
 from _output import write_result
 
 from vpswim.cylinder import METHODS, solve_cylinder
+from vpswim.io import read_netcdf
+from vpswim.shipped import load_shipped
 from vpswim.workflow.config import check_config
 from vpswim.workflow.grids import points
 
@@ -92,6 +98,17 @@ def table_sample(config_path: str, k: int, seed: int) -> dict[str, tuple[float, 
     return {f"n{n:g}_Bi{Bi:.4g}_d{d:.3g}": (n, Bi, d) for n, Bi, d in sorted(drawn)}
 
 
+def heaviest(table_path: str | None, k: int) -> dict[str, tuple[float, float, float]]:
+    """The k (n, Bi, delta) points of a force table with the largest recorded solve seconds."""
+    ds = load_shipped() if table_path is None else read_netcdf(table_path)
+    seconds = ds["seconds"].values
+    order = np.argsort(seconds, axis=None)[::-1][:k]
+    picked = [tuple(float(ds[c].values[i]) for c, i in zip(("n", "Bi", "delta"), idx,
+                                                           strict=True))
+              for idx in zip(*np.unravel_index(order, seconds.shape), strict=True)]
+    return {f"n{n:g}_Bi{Bi:.4g}_d{d:.3g}": (n, Bi, d) for n, Bi, d in picked}
+
+
 def run(method: str, case: tuple[float, float, float], resolution: str | int) -> dict:
     """One solve in a fresh process (untraced timing; peak RSS that sees native memory)."""
     with multiprocessing.get_context("spawn").Pool(1) as pool:
@@ -114,11 +131,18 @@ def main(argv: list[str] | None = None) -> int:
                         help="K random points of the config's force table instead of --cases")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--config", default="config.yaml")
+    parser.add_argument("--heaviest", type=int, default=0, metavar="K",
+                        help="the K points a table took longest to solve instead of --cases")
+    parser.add_argument("--table", default=None, help="the table of --heaviest (default: shipped)")
     args = parser.parse_args(argv)
     methods = args.methods.split(",")
-    case_set = (table_sample(args.config, args.table_sample, args.seed) if args.table_sample
-                else CASES)
-    cases = list(case_set) if args.table_sample else args.cases.split(",")
+    if args.heaviest:
+        case_set = heaviest(args.table, args.heaviest)
+    elif args.table_sample:
+        case_set = table_sample(args.config, args.table_sample, args.seed)
+    else:
+        case_set = CASES
+    cases = list(case_set) if args.heaviest or args.table_sample else args.cases.split(",")
     unknown = [m for m in methods if m not in METHODS] + [c for c in cases if c not in case_set]
     if unknown:
         parser.error(f"unknown method or case: {', '.join(unknown)}")
