@@ -1,6 +1,6 @@
-"""What the sampling benchmarks share: the force table's grid from a config, the regimes its
-points are stratified by, snapping a target to it, and a JSON-lines log of finished points
-that lets an interrupted run resume."""
+"""What the sampling benchmarks share: the force table's grid from a config, a built table
+(or the shipped one), the regimes its points are stratified by, snapping a target to it, and
+a JSON-lines log of finished points that lets an interrupted run resume."""
 
 from __future__ import annotations
 
@@ -8,10 +8,13 @@ import json
 from pathlib import Path
 
 import numpy as np
+import xarray as xr
 import yaml
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import linear_window
+from vpswim.io import read_netcdf
+from vpswim.shipped import load_shipped
 from vpswim.workflow.config import check_config
 from vpswim.workflow.grids import bi_values, delta_values
 
@@ -27,6 +30,11 @@ def table_grid(path: str | Path) -> tuple[dict, list[float], list[float], list[f
     grid = config["grid"]
     return (config, [float(n) for n in grid["n"]], bi_values(grid["Bi"]),
             delta_values(grid["delta"]))
+
+
+def load_table(path: str | None) -> xr.Dataset:
+    """The force table at ``path``, or the shipped one if ``path`` is None."""
+    return load_shipped() if path is None else read_netcdf(path)
 
 
 def regime(n: float, Bi: float, delta: float) -> str | None:

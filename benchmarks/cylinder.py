@@ -44,10 +44,9 @@ import time
 import numpy as np
 import yaml
 from _output import write_result
+from _sample import load_table
 
 from vpswim.cylinder import METHODS, solve_cylinder
-from vpswim.io import read_netcdf
-from vpswim.shipped import load_shipped
 from vpswim.workflow.config import check_config
 from vpswim.workflow.grids import points
 
@@ -100,7 +99,7 @@ def table_sample(config_path: str, k: int, seed: int) -> dict[str, tuple[float, 
 
 def heaviest(table_path: str | None, k: int) -> dict[str, tuple[float, float, float]]:
     """The k (n, Bi, delta) points of a force table with the largest recorded solve seconds."""
-    ds = load_shipped() if table_path is None else read_netcdf(table_path)
+    ds = load_table(table_path)
     seconds = ds["seconds"].values
     order = np.argsort(seconds, axis=None)[::-1][:k]
     picked = [tuple(float(ds[c].values[i]) for c, i in zip(("n", "Bi", "delta"), idx,

@@ -26,10 +26,9 @@ import time
 
 import numpy as np
 from _output import write_result
+from _sample import load_table
 
 from vpswim.cylinder.plastic_limit import BI_LIMIT, extrapolate, limit_forces
-from vpswim.io import read_netcdf
-from vpswim.shipped import load_shipped
 
 #: Randolph & Houlsby's limit load of a rough cylinder per Bi, (3.6).
 FX_ROUGH = 4.0 * (math.pi + 2.0 * math.sqrt(2.0))
@@ -56,7 +55,7 @@ def main() -> None:
                    help="wall slope d(log r)/ds of the radial mapping (default: uniform in log r)")
     p.add_argument("--table", default=None, help="a force table (default: the shipped one)")
     args = p.parse_args()
-    table = load_shipped() if args.table is None else read_netcdf(args.table)
+    table = load_table(args.table)
     grids = [tuple(int(k) for k in g.split("x")) for g in args.grids.split(",")]
     deltas = [0.0, *(float(d) for d in args.deltas.split(",")), 0.5 * math.pi]
     rows, summary = [], []
