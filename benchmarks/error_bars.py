@@ -57,7 +57,9 @@ REFUTED``; not in the deep window, where the default is the linear response).
 the check. With ``--alg2``, ALG2 (``method="alg2"``,
 ``default``) is solved at up to 8 points of Bi <= 64 and compared with the conic value
 within the two solvers' combined bars (ALG2 gives none, NaN, which counts as 0; a point
-where ALG2 does not converge counts as outside). With ``--table``, a point whose tabulated
+where ALG2 does not converge counts as outside); ``--alg2-regimes plastic,near-pi/2`` solves
+it also at every sample point of those regimes, whatever Bi (ALG2's cost grows with Bi: 15 s
+at n = 1, Bi = 1024, delta = 3 pi / 8). With ``--table``, a point whose tabulated
 value differs from this code's ``default`` solve by more than 1e-6 |F| is flagged.
 
 Finished points are appended to ``--points`` (JSON lines) and not solved again, so an
@@ -316,6 +318,8 @@ def main(argv: list[str] | None = None) -> int:
                    help="azimuthal cells of the finest reference grid (a multiple of 40)")
     p.add_argument("--sigma-min", type=float, default=1e-6)
     p.add_argument("--alg2", action="store_true", help="also solve up to 8 points with ALG2")
+    p.add_argument("--alg2-regimes", type=lambda text: text.split(","), default=[],
+                   help="also solve ALG2 at every sample point of these regimes, at any Bi")
     p.add_argument("--jobs", type=int, default=1)
     p.add_argument("--regimes", type=lambda text: text.split(","), default=[],
                    help=f"comma-separated subset of {','.join(REGIMES)}")
@@ -328,6 +332,10 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     if unknown := set(args.regimes) - set(REGIMES):
         p.error(f"--regimes: unknown {', '.join(sorted(unknown))}; allowed {', '.join(REGIMES)}")
+    unknown = set(args.alg2_regimes) - set(REGIMES) | ({"deep"} & set(args.alg2_regimes))
+    if unknown:
+        p.error(f"--alg2-regimes: not allowed {', '.join(sorted(unknown))}; allowed "
+                f"{', '.join(r for r in REGIMES if r != 'deep')}")
     if args.ref_cells < 40 or args.ref_cells % 40:
         p.error(f"--ref-cells must be a positive multiple of 40; got {args.ref_cells}")
     _, ns, bis, deltas = table_grid(args.config)
@@ -342,6 +350,7 @@ def main(argv: list[str] | None = None) -> int:
     alg2 = {pt for pt in points if pt[2] <= ALG2_BI_MAX and pt[0] != "deep"}
     alg2 = set(sorted(alg2, key=lambda pt: (pt[2], pt[3]))[:: max(1, len(alg2) // ALG2_POINTS)]
                [:ALG2_POINTS]) if args.alg2 else set()
+    alg2 |= {pt for pt in points if pt[0] in args.alg2_regimes}
     log = PointLog(args.points)
     tasks, ready = [], []
     for pt in points:
