@@ -27,7 +27,8 @@ J_h(y) of the iteration is an upper bound on J_h*, so the least one found is rep
 descent drop = (J_h(y_IPM) - min J_h(y_k)) / J_h(y_IPM): above the duality gap, the
 interior-point level is not a minimiser (``NOT MINIMAL``). "minimal" says only that the
 descent found no better y. The descent's multiplier gives no trusted force (it converges
-slowly), so F is not compared.
+slowly); instead a level found not minimal is solved again with a tolerance a hundred times
+tighter and iterative refinement, and the moves of its J_h and F (per |F|) are printed.
 
 The points are ``--points`` or a stratified sample of the table grid of ``--config``
 (``--per-regime`` each of the regimes of ``_sample.REGIMES`` but the deep window, where the
@@ -122,12 +123,21 @@ def check(task: tuple[str, float, float, float, int]) -> dict:
                       iterations // len(tried)) for r in tried]
     best, r = min(zip(bounds, tried, strict=True))
     drop = (J - best) / J
+    tighter = {}
+    if drop > level.res.gap:  # how far the forces move when the level is solved tighter
+        tol, gap, _ = sol.grid["clarabel_tol"]
+        again = conic._run(n, Bi, U, sol.grid["R"], spec, (tol / 100.0, gap, True))
+        size = math.hypot(*level.res.F)
+        tighter = {"status": again.res.status, "gap": float(again.res.gap),
+                   "J_drop": (J - nesting.objective(again.disc, again.res.y, n, Bi, U)) / J,
+                   "dFx": float(again.res.F[0] - level.res.F[0]) / size,
+                   "dFz": float(again.res.F[1] - level.res.F[1]) / size}
     return {"regime": name, "n": n, "Bi": Bi, "delta": delta, "nr": spec["nr"],
             "ntheta": spec["ntheta"], "R": sol.grid["R"], "status": level.res.status,
             "J": J, "gap": float(level.res.gap), "drop": drop, "penalty": r,
             "minimal": bool(drop <= level.res.gap), "Fx": float(level.res.F[0]),
             "Fz": float(level.res.F[1]), "solve_cpu_s": t1 - t0,
-            "descent_cpu_s": time.process_time() - t1}
+            "descent_cpu_s": time.process_time() - t1, "tighter": tighter}
 
 
 def sample(config: str, per_regime: int, seed: int) -> list[tuple[str, float, float, float]]:
@@ -176,6 +186,11 @@ def main(argv: list[str] | None = None) -> int:
                   f"{rec['gap']:8.1e} {rec['drop']:9.1e} r={rec['penalty']:<8.3g} "
                   f"{'minimal' if rec['minimal'] else 'NOT MINIMAL'}  "
                   f"({rec['solve_cpu_s']:.0f} + {rec['descent_cpu_s']:.0f} s)", flush=True)
+            if rec["tighter"]:
+                t = rec["tighter"]
+                print(f"{'':>10} solved with tol / 100 and refinement: {t['status']}, J_h "
+                      f"{t['J_drop']:.1e} lower, F_x and F_z move {t['dFx']:.1e}, "
+                      f"{t['dFz']:.1e} of |F|", flush=True)
     summary = []
     print("\nregime      points  not minimal  largest drop")
     for name in dict.fromkeys(rec["regime"] for rec in records):
