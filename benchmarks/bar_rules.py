@@ -4,7 +4,6 @@ the error-bar sample's references.
 Usage::
 
     python benchmarks/bar_rules.py [--points results/benchmarks/error_bars.points.jsonl]
-                                   [--held-out]
 
 ``benchmarks/error_bars.py`` logs, per sample point, the default preset's three levels
 (40, 20, 10 cells, re-solved on the default's R) and a reference two refinements finer. This
@@ -31,9 +30,10 @@ Rules, with d1 = f_N - f_N/2, d2 = f_N/2 - f_N/4 and p the observed order:
 - ``last_move``: ``no_floor``, with the bar at least |d1| (the correction at order 1);
 - ``last_move_slow``: the larger of ``last_move`` and ``current``.
 
-The rules other than ``no_floor`` were written after looking at the points logged before
-``error_bars.py`` recorded the default's levels; ``--held-out`` counts only the points whose
-first logged record already has them, a sample the rules were not written on.
+The rules other than ``no_floor`` were written after looking at the sample of
+``error_bars.py``'s default seed (2022). A sample of another seed (``error_bars.py --seed
+2023 --points <file>``, then this script with ``--points <file>``) checks them on points
+they were not written on.
 
 It checks first that every rule reproduces the tabulated value of every point it counts
 (by 1e-9 of |F|), i.e. that the logged levels are the table's. The counts go to
@@ -108,21 +108,16 @@ def usable(rec: dict) -> bool:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--points", default="results/benchmarks/error_bars.points.jsonl")
-    p.add_argument("--held-out", action="store_true",
-                   help="only points first logged with the default's levels")
     args = p.parse_args(argv)
-    records, first = {}, {}
+    records = {}
     with open(args.points) as fh:
         for line in fh:
             try:
                 rec = json.loads(line)
             except json.JSONDecodeError:
                 continue
-            key = (rec["n"], rec["Bi"], rec["delta"])
-            records[key] = rec
-            first.setdefault(key, "default_levels" in rec)
-    points = [rec for key, rec in records.items()
-              if usable(rec) and (first[key] or not args.held_out)]
+            records[rec["n"], rec["Bi"], rec["delta"]] = rec
+    points = [rec for rec in records.values() if usable(rec)]
     rows: dict[str, dict[str, list]] = {}
     for rec in points:
         ref, F = rec["reference"], rec["default"]
@@ -144,8 +139,7 @@ def main(argv: list[str] | None = None) -> int:
                 row = rows.setdefault(name, {}).setdefault(rule_name, [])
                 row.append((holds, ratio))
     print(f"{len(points)} usable points of {len(records)} logged "
-          "(certified reference, unrefuted default levels, not deep"
-          f"{'; held out' if args.held_out else ''})")
+          f"(certified reference, unrefuted default levels, not deep) in {args.points}")
     print(f"{'regime':>10} " + " ".join(f"{r:>15}" for r in RULES))
     out = {}
     for name in (*REGIMES, "all"):
@@ -161,7 +155,7 @@ def main(argv: list[str] | None = None) -> int:
             cells.append(f"{held:>2}/{len(got):<2} x{med:5.2f}")
         print(f"{name:>10} " + " ".join(f"{c:>15}" for c in cells))
     print("cells: points whose bars hold / points, and the median bar over no_floor's")
-    write_result(__file__, {"points": len(points), "held_out": args.held_out,
+    write_result(__file__, {"points": len(points), "source": args.points,
                             "rules": list(RULES), "regimes": out})
     return 0
 
