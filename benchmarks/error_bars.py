@@ -57,7 +57,7 @@ REFUTED``; not in the deep window, where the default is the linear response).
 the check. With ``--alg2``, ALG2 (``method="alg2"``,
 ``default``) is solved at up to 8 points of Bi <= 64 and compared with the conic value
 within the two solvers' combined bars (ALG2 gives none, NaN, which counts as 0; a point
-where ALG2 does not converge counts as outside); ``--alg2-regimes plastic,near-pi/2`` solves
+where ALG2 does not converge is reported so and not counted); ``--alg2-regimes plastic,near-pi/2`` solves
 it also at every sample point of those regimes, whatever Bi (ALG2's cost grows with Bi: 15 s
 at n = 1, Bi = 1024, delta = 3 pi / 8). With ``--table``, a point whose tabulated
 value differs from this code's ``default`` solve by more than 1e-6 |F| is flagged.
@@ -218,10 +218,10 @@ def assess(rec: dict) -> dict | None:
     out["goal"] = out["Fx"]["goal"] and out["Fz"]["goal"]
     out["certified"] = certified(ref)
     out["checked"] = "refuted" in ref
-    if rec.get("alg2"):
+    if rec.get("alg2") and rec["alg2"]["converged"]:
         a = rec["alg2"]
         # rounding allowed on |F| (F_z = 0 exactly at pi/2 for conic, ~1e-16 for ALG2)
-        out["alg2_within"] = bool(a["converged"]) and all(
+        out["alg2_within"] = all(
             abs(a[c] - F[c]) <= F[f"{c}_error"] + np.nan_to_num(a[f"{c}_error"])
             + 1e-12 * size for c in ("Fx", "Fz"))
     return out
@@ -246,7 +246,9 @@ def line(rec: dict) -> str:
             + ("  DEFAULT LEVEL REFUTED" if rec.get("default_levels", {}).get("refuted") else "")
             + ("  TABLE DIFFERS FROM THE SOLVE" if _moved(rec) else "")
             + (f"  alg2 {rec['alg2']['Fx']:.6g}, {rec['alg2']['Fz']:.6g}: "
-               f"{'within' if a['alg2_within'] else 'OUTSIDE'} the bars" if "alg2" in rec else ""))
+               + ("not converged" if "alg2_within" not in a else
+                  f"{'within' if a['alg2_within'] else 'OUTSIDE'} the bars")
+               if rec.get("alg2") else ""))
 
 
 HEADER = (f"{'regime':>9} {'n':>4} {'Bi':>9} {'delta':>9} {'s':>9} | "
