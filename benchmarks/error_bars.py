@@ -54,13 +54,13 @@ reference logged before the check is counted as unchecked, not as refuted). The
 default's own three levels are re-solved on its R and checked the same way (``DEFAULT LEVEL
 REFUTED``; not in the deep window, where the default is the linear response).
 ``--recheck REGIMES`` solves the logged references of those regimes again where they lack
-the check. With ``--alg2``, ALG2 (``method="alg2"``,
-``default``) is solved at up to 8 points of Bi <= 64 and compared with the conic value
-within the two solvers' combined bars (ALG2 gives none, NaN, which counts as 0; a point
-where ALG2 does not converge is reported so and not counted); ``--alg2-regimes plastic,near-pi/2`` solves
-it also at every sample point of those regimes, whatever Bi (ALG2's cost grows with Bi: 15 s
-at n = 1, Bi = 1024, delta = 3 pi / 8). With ``--table``, a point whose tabulated
-value differs from this code's ``default`` solve by more than 1e-6 |F| is flagged.
+the check. With ``--alg2``, ALG2 (``method="alg2"``, ``default``) is solved at up to 8
+points of Bi <= 64 and compared with the conic value within the two solvers' combined bars
+(ALG2 gives none, NaN, which counts as 0; a point where ALG2 does not converge is reported
+so and not counted); ``--alg2-regimes plastic,near-pi/2`` solves it also at every sample
+point of those regimes, whatever Bi (ALG2's cost grows with Bi: 15 s at n = 1, Bi = 1024,
+delta = 3 pi / 8). With ``--table``, a point whose tabulated value differs from this code's
+``default`` solve by more than 1e-6 |F| is flagged.
 
 Finished points are appended to ``--points`` (JSON lines) and not solved again, so an
 interrupted run resumes; ``--jobs`` solves points in parallel processes. The summary
