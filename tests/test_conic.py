@@ -105,6 +105,29 @@ def test_fore_aft_half_grid_is_the_full_grid(n) -> None:
         restrict(half, "transverse")
 
 
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_diagonal_rule_and_its_mirror_image_give_the_same_forces(n, monkeypatch) -> None:
+    """The mirror theta -> pi - theta (with the flow reversed and z -> -z, which restores U)
+    maps the "diagonal" rule's corners (0, 0), (1, 1) onto (0, 1), (1, 0): on a grid
+    symmetric about pi/2 the two rules have the same optimum and forces, so the rule's
+    discretisation error need not be fore-aft symmetric though the flow is
+    (benchmarks/theta_bands.py)."""
+    from vpswim.cylinder import conic_discrete
+    from vpswim.cylinder.conic_program import solve_program
+
+    monkeypatch.setitem(conic_discrete.CORNERS, "mirror", ((0, 1), (1, 0)))
+    Bi, delta = 10.0, 0.9
+    U = (math.sin(delta), math.cos(delta))
+    r = conic.radii(16, 4.0, math.log1p(conic.wall_layer(n, Bi)) / conic.WALL_FRACTION)
+    theta = np.linspace(0.0, np.pi, 17)
+    a, b = (solve_program(conic_discrete.build(r, theta, rule), n, Bi, U, 1e-9)
+            for rule in ("diagonal", "mirror"))
+    assert b.objective == pytest.approx(a.objective, rel=1e-7)
+    np.testing.assert_allclose(b.F, a.F, rtol=1e-6)
+    quarter = solve_program(conic_discrete.build(r, theta, "quarter"), n, Bi, U, 1e-9)
+    assert abs(quarter.F[1] - a.F[1]) > 1e-4 * abs(a.F[1])  # the rules differ: not trivial
+
+
 def test_transverse_solution_is_fore_aft_symmetric_on_the_full_circle() -> None:
     """A delta = pi/2 solve reports its fields and yield surface on theta in [0, pi]: u odd,
     v, gammadot and r_y even about pi/2, the wall data held on the whole circle."""
