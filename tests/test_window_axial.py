@@ -21,7 +21,7 @@ def test_second_order_term_holds_on_a_grid(n: float) -> None:
     own L and a. The term is 1e-5 to 1e-4 of |F_z| here; solved to a duality gap of 1e-13,
     the forces leave it 0.1-0.5 % off at delta = 1e-3 (falling as delta^2 at n = 1, at the
     interior point's accuracy for n = 1/2, 2, over delta = 5e-4 ... 2e-3), inside 2 %. The
-    term without a is 67 % off or more, and with (n - 1) of the other sign 66 % or more."""
+    term without a is 67 % off or more; with (n - 1) of the other sign, 66 % or more at n != 1."""
     Bi, delta, step = 10.0, 1e-3, 1e-3
     r = conic.radii(32, 3.0, math.log1p(conic.wall_layer(n, Bi)) / conic.WALL_FRACTION)
     disc = build(r, np.linspace(0.0, math.pi, 33), conic.QUADRATURE)
