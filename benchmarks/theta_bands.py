@@ -95,8 +95,8 @@ def main(argv: list[str] | None = None) -> int:
     U = (math.sin(delta), math.cos(delta))
     default = solve_cylinder(n, Bi, delta, method="conic", resolution="default")
     R, tols = default.grid["R"], tuple(default.grid["clarabel_tol"])
-    ell = conic.wall_layer(n, Bi)
-    r = conic.radii(args.nr, R, math.log1p(ell) / conic.wall_fraction(conic.WALL_FRACTION, ell))
+    spec = {**conic.PRESETS["default"], "nr": args.nr, "ntheta": args.ntheta}
+    r = conic.discretise(n, Bi, R, spec, U).r  # the default preset's radial mapping
     print(f"n = {n:g}, Bi = {Bi:g}, delta = {delta:.6g}, R = {R:.4g}, nr = {args.nr}, "
           f"quadrature {args.quadrature}", flush=True)
     rows: list[dict] = []

@@ -55,8 +55,8 @@ def main(argv: list[str] | None = None) -> int:
         for Bi in ds["Bi"].values:
             for delta in ds["delta"].values:
                 s = float(window_coordinate(delta, n, Bi))
-                e = max(s, float(delta))
-                if not 0.0 < delta <= DELTA_OVERLAP or e > args.s_max:
+                e = _order(s, float(delta), args.s_max)
+                if e is None:
                     continue
                 at = {"n": n, "Bi": Bi, "delta": delta}
                 Fz, bar = (float(ds[k].sel(at)) for k in ("Fz", "Fz_error"))
@@ -74,7 +74,7 @@ def main(argv: list[str] | None = None) -> int:
     for n in ds["n"].values:
         mine = [r for r in rows if r["n"] == float(n)]
         decisive = [r for r in mine if abs(r["diff"]) > r["ref_error"]]
-        eff = [abs(r["diff"]) / r["bar"] if r["bar"] > 0 else math.inf for r in decisive]
+        eff = [_eff(r["diff"], r["bar"]) for r in decisive]
         hold = sum(abs(r["diff"]) <= r["bar"] + r["ref_error"] for r in mine)
         first = sum(abs(r["diff_first"]) <= r["bar"] for r in mine)
         summary[f"{n:g}"] = {"points": len(mine), "decisive": len(decisive), "holds": hold,
@@ -96,6 +96,13 @@ def _eff(diff: float, bar: float) -> float:
     return abs(diff) / bar if bar > 0 else math.inf
 
 
+def _order(s: float, delta: float, s_max: float) -> float | None:
+    """e = max(s, delta) where the expansion is used (0 < delta <= DELTA_OVERLAP and
+    e <= s_max), else None."""
+    e = max(s, delta)
+    return e if 0.0 < delta <= DELTA_OVERLAP and e <= s_max else None
+
+
 def _logged(path: str, s_max: float) -> list[dict]:
     """The logged references of ``benchmarks/error_bars.py`` with max(s, delta) <= s_max
     against the second-order F_z."""
@@ -106,8 +113,7 @@ def _logged(path: str, s_max: float) -> list[dict]:
             rec = json.loads(text)
             n, Bi, delta = rec["n"], rec["Bi"], rec["delta"]
             s = float(window_coordinate(delta, n, Bi))
-            if (rec["reference"] is None or not 0.0 < delta <= DELTA_OVERLAP
-                    or max(s, delta) > s_max):
+            if rec["reference"] is None or _order(s, delta, s_max) is None:
                 continue
             ref, term = axial_force(n, Bi, delta)
             cells = rec["reference"]["levels"][0][1]

@@ -22,6 +22,7 @@ def test_every_module_is_in_the_architecture():
     modules = sorted(str(p.relative_to(src)) for p in src.rglob("*.py")
                      if p.name != "__init__.py")
     assert modules
+
     def listed(name: str) -> bool:  # by path, by file name in a group, or by its package
         folder = name.split("/")[0] + "/"
         return any(f"`{key}`" in text for key in (name, Path(name).name, folder))

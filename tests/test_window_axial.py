@@ -11,7 +11,12 @@ import pytest
 from vpswim.cylinder import conic
 from vpswim.cylinder.conic_discrete import build
 from vpswim.cylinder.conic_program import solve_program
-from vpswim.cylinder.window_axial import axial_force, response_exponent, second_order_term
+from vpswim.cylinder.window_axial import (
+    axial_force,
+    log_slope,
+    response_exponent,
+    second_order_term,
+)
 
 
 @pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
@@ -22,7 +27,7 @@ def test_second_order_term_holds_on_a_grid(n: float) -> None:
     the forces leave it 0.1-0.5 % off at delta = 1e-3 (falling as delta^2 at n = 1, at the
     interior point's accuracy for n = 1/2, 2, over delta = 5e-4 ... 2e-3), inside 2 %. The
     term without a is 67 % off or more; with (n - 1) of the other sign, 66 % or more at n != 1."""
-    Bi, delta, step = 10.0, 1e-3, 1e-3
+    Bi, delta = 10.0, 1e-3
     r = conic.radii(32, 3.0, math.log1p(conic.wall_layer(n, Bi)) / conic.WALL_FRACTION)
     disc = build(r, np.linspace(0.0, math.pi, 33), conic.QUADRATURE)
 
@@ -31,8 +36,7 @@ def test_second_order_term_holds_on_a_grid(n: float) -> None:
 
     tilt = math.sin(delta)
     L = force((tilt, 1.0), Bi)[0] / tilt
-    up, down = (force((tilt, 1.0), Bi * math.exp(s * step))[0] for s in (1.0, -1.0))
-    a = math.log(up / down) / (2.0 * step)
+    a = log_slope(lambda bingham: force((tilt, 1.0), bingham)[0], Bi)
     change = force((tilt, math.cos(delta)), Bi)[1] - force((0.0, math.cos(delta)), Bi)[1]
     assert change > 0.0  # the tilt lowers |F_z|
     assert change == pytest.approx(second_order_term(n, L, a, delta), rel=0.02)

@@ -21,6 +21,7 @@ reference for F_z in the window (``benchmarks/window_fz.py``).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 from vpswim.cylinder.axial import axial_solution, linear_response
 
@@ -34,10 +35,15 @@ def second_order_term(n: float, L: float, a: float, delta: float) -> float:
     return 0.5 * L * ((n - 1.0) - n * a) * math.sin(delta) ** 2
 
 
+def log_slope(L: Callable[[float], float], Bi: float) -> float:
+    """a = d ln|L| / d ln Bi at ``Bi``: the central difference of step LOG_STEP in ln Bi."""
+    up, down = (L(Bi * math.exp(s * LOG_STEP)) for s in (1.0, -1.0))
+    return math.log(up / down) / (2.0 * LOG_STEP)
+
+
 def response_exponent(n: float, Bi: float) -> tuple[float, float]:
-    """(L, a): the linear response L(n, Bi) and a = d ln|L| / d ln Bi (central difference)."""
-    up, down = (linear_response(n, Bi * math.exp(s * LOG_STEP)).L for s in (1.0, -1.0))
-    return linear_response(n, Bi).L, math.log(up / down) / (2.0 * LOG_STEP)
+    """(L, a): the linear response L(n, Bi) and a = d ln|L| / d ln Bi (:func:`log_slope`)."""
+    return linear_response(n, Bi).L, log_slope(lambda b: linear_response(n, b).L, Bi)
 
 
 def axial_force(n: float, Bi: float, delta: float) -> tuple[float, float]:
