@@ -33,7 +33,12 @@ interior-point iterate's Fx is not trustworthy and the point is skipped (counted
 As sigma is at most about delta^2 there, the deep window is sampled at delta^2 >=
 ``--sigma-min`` only (its low-Bi rows, where delta_c = 0.02): smaller delta, and the deep
 window at large Bi, cannot be checked by a full solve (``benchmarks/linear_window.py``
-checks the linear response's bar there against its own order).
+checks the linear response's bar there against its own order). There the table's F_z is
+the exact axial drag (A8) at wall speed cos(delta) plus its delta^2 term, while a grid's
+F_z carries that grid's axial error, 1e-4 of F_z and more, far above the table's bar. So
+the deep reference's F_z levels are corrected by the difference with the exact axial drag
+on each level's own grid (:func:`axial_corrected`): what is left is the grid's error in
+the tilt's effect alone. The raw reference F_z is kept beside it (``Fz_raw``).
 
 The reference costs 1-4 CPU-minutes a point (measured at n = 1, Bi = 1024: 0.8 at
 delta = 3 pi / 8, 1.6 at s = 14, 3.6 at s = 6 where the radial cells are doubled; n = 1/2,
@@ -80,7 +85,8 @@ from _sample import REGIMES, PointLog, regime, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic, nesting, solve_cylinder
-from vpswim.cylinder.conic_program import SOLVED
+from vpswim.cylinder.conic_program import SOLVED, solve_program
+from vpswim.cylinder.window_axial import leading_force
 from vpswim.io import read_netcdf
 from vpswim.table.schema import validate_table
 
@@ -146,6 +152,26 @@ def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> d
             "tol": tol, "inside": fine.inside, "cpu": time.process_time() - t0}
 
 
+def axial_corrected(n: float, Bi: float, delta: float, ref: dict) -> dict:
+    """``ref`` with its F_z levels less each level grid's axial error at wall speed
+    cos(delta): the w-only program on that grid (U = (0, cos delta), ``conic.discretise``)
+    minus the exact (A8) there (:func:`vpswim.cylinder.window_axial.leading_force`),
+    re-extrapolated."""
+    exact = leading_force(n, Bi, delta)
+    spec = conic._spec(DEEP_CELLS)
+    tol = ref["tol"]
+    levels = []
+    for nr, ntheta, Fx, Fz in ref["levels"]:
+        disc = conic.discretise(n, Bi, ref["R"], {**spec, "nr": nr, "ntheta": ntheta},
+                                (0.0, 1.0))
+        axial = solve_program(disc, n, Bi, (0.0, math.cos(delta)), tol, None, None).F[1]
+        levels.append([nr, ntheta, Fx, Fz - (axial - exact)])
+    Fz, pz, ez = conic.richardson(np.array([lv[3] for lv in levels]))
+    return {**ref, "Fz": Fz, "Fz_est": ez, "orders": [ref["orders"][0], None
+                                                      if math.isinf(pz) else pz],
+            "Fz_raw": ref["Fz"], "Fz_raw_est": ref["Fz_est"], "axial_corrected": levels}
+
+
 def value(sol) -> dict:
     return {"Fx": sol.Fx, "Fz": sol.Fz, "Fx_error": sol.Fx_error, "Fz_error": sol.Fz_error,
             "D": sol.D, "converged": bool(sol.converged)}
@@ -178,6 +204,8 @@ def solve_point(task: tuple) -> dict:
         else:
             mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS) if name == "deep" else sol
             rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
+    if name == "deep" and rec["reference"] is not None and "Fz_raw" not in rec["reference"]:
+        rec["reference"] = axial_corrected(n, Bi, delta, rec["reference"])
     if name != "deep" and "default_levels" not in rec and rec.get("reference") is not None:
         mapping = (sol or conic.solve(n, Bi, delta)).grid
         rec["default_levels"] = {k: v for k, v in reference(n, Bi, delta, mapping,
@@ -360,7 +388,7 @@ def main(argv: list[str] | None = None) -> int:
         if prior is not None and not _same_reference(prior, args):
             prior = None
         checked = prior is not None and (prior["reference"] is None or (
-            ("default_levels" in prior or pt[0] == "deep")
+            ("default_levels" in prior or (pt[0] == "deep" and "Fz_raw" in prior["reference"]))
             and (pt[0] not in args.recheck or "excess" in prior["reference"])))
         if prior is not None and pt[0] in args.recheck and "excess" not in (
                 prior["reference"] or {"excess": None}):

@@ -19,8 +19,11 @@ table is 11 % of the term from it). So the points are those with delta <=
 ``linear_window.DELTA_OVERLAP`` and e = max(s, delta) <= ``--s-max``; the reference's own
 error is taken as e^2 |term|, and the bar holds where |difference| <= bar + e^2 |term|.
 Points with |difference| below e^2 |term| cannot judge the bar and are counted apart (not
-decisive). With ``--points`` (a log of ``benchmarks/error_bars.py``) it also prints each
-logged reference F_z there against the second-order value. The counts per n go to
+decisive). Below the overlap angle delta_c (``linear_window.overlap_angle``) the table holds
+the second-order value itself: those points are counted apart (``carried``), with the largest
+difference there, which is the Ritz error of the delta^2 term or less. With ``--points`` (a
+log of ``benchmarks/error_bars.py``) it also prints each logged reference F_z there against
+the second-order value. The counts per n go to
 results/benchmarks/window_fz.json.
 """
 
@@ -35,7 +38,7 @@ from _output import write_result
 from _sample import load_table
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder.linear_window import DELTA_OVERLAP
+from vpswim.cylinder.linear_window import DELTA_OVERLAP, overlap_angle
 from vpswim.cylinder.window_axial import axial_force
 
 
@@ -63,27 +66,31 @@ def main(argv: list[str] | None = None) -> int:
                 ref, term = axial_force(float(n), float(Bi), float(delta))
                 row = {"n": float(n), "Bi": float(Bi), "delta": float(delta), "s": s,
                        "Fz": Fz, "bar": bar, "term": term, "diff": Fz - ref,
-                       "diff_first": Fz - (ref - term), "ref_error": e**2 * abs(term)}
+                       "diff_first": Fz - (ref - term), "ref_error": e**2 * abs(term),
+                       "carried": bool(delta < overlap_angle(float(n), float(Bi)))}
                 rows.append(row)
                 print(f"{n:4g} {Bi:8.4g} {delta:9.3g} {s:6.3f} | {Fz:14.8g} {bar:8.2e} "
                       f"{term:9.2e} {row['diff']:+9.2e} {_eff(row['diff'], bar):6.2f} | "
                       f"{row['diff_first']:+9.2e} {_eff(row['diff_first'], bar):6.2f}")
     summary = {}
     print(f"\n{'n':>4} {'points':>6} {'decisive':>8} {'bars hold':>9} {'eff median':>10} "
-          f"{'eff max':>8} {'F_z0 alone: hold':>16}")
+          f"{'eff max':>8} {'F_z0 alone: hold':>16} {'carried':>7} {'max |diff|':>10}")
     for n in ds["n"].values:
-        mine = [r for r in rows if r["n"] == float(n)]
+        carried = [r for r in rows if r["n"] == float(n) and r["carried"]]
+        mine = [r for r in rows if r["n"] == float(n) and not r["carried"]]
+        worst = max((abs(r["diff"]) for r in carried), default=0.0)
         decisive = [r for r in mine if abs(r["diff"]) > r["ref_error"]]
         eff = [_eff(r["diff"], r["bar"]) for r in decisive]
         hold = sum(abs(r["diff"]) <= r["bar"] + r["ref_error"] for r in mine)
         first = sum(abs(r["diff_first"]) <= r["bar"] for r in mine)
         summary[f"{n:g}"] = {"points": len(mine), "decisive": len(decisive), "holds": hold,
-                             "holds_first_order": first,
+                             "holds_first_order": first, "carried": len(carried),
+                             "carried_max_diff": worst,
                              "effectivity_median": float(np.median(eff)) if eff else None,
                              "effectivity_max": max(eff) if eff else None}
         print(f"{n:4g} {len(mine):6d} {len(decisive):8d} {hold:5d}/{len(mine):<3d} "
               + (f"{np.median(eff):10.2f} {max(eff):8.2f}" if eff else f"{'-':>10} {'-':>8}")
-              + f" {first:10d}/{len(mine)}")
+              + f" {first:10d}/{len(mine):<5d} {len(carried):7d} {worst:10.2e}")
     print("bars hold: |diff| <= bar + e^2 |term|; decisive: |diff| > e^2 |term|, "
           "e = max(s, delta)")
     logged = _logged(args.points, args.s_max) if args.points else []

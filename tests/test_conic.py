@@ -511,10 +511,12 @@ def test_window_edge_band_leaves_shear_thinning_grids_alone() -> None:
 
 @pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
 def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> None:
-    """Below the overlap angle delta_c the preset returns Fx = delta L(n, Bi) (App. A.2);
-    the full solve at delta_c agrees with delta_c L to the default preset's accuracy (~1 % in
-    the deep window) plus the O(s^2) departure at s = S_OVERLAP, and the error bar shrinks as
-    (delta / delta_c)^2."""
+    """Below the overlap angle delta_c the preset returns Fx = delta L(n, Bi) (App. A.2) and
+    Fz to second order in delta (vpswim.cylinder.window_axial); the full solve at delta_c
+    agrees with delta_c L to the default preset's accuracy (~1 % in the deep window) plus the
+    O(s^2) departure at s = S_OVERLAP, and with the second-order Fz within its own bar; the
+    error bars shrink as (delta / delta_c)^2 for Fx and (delta / delta_c)^4 for Fz (beside
+    the Ritz error of the delta^2 term)."""
     from vpswim.cylinder import linear_window
 
     Bi = 16.0
@@ -523,11 +525,16 @@ def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> 
     deep = [conic.solve(n, Bi, d_c / k) for k in (4.0, 40.0)]
     assert all(s.converged and s.grid["linear_response"] for s in deep)
     assert deep[0].Fx == pytest.approx(L * d_c / 4.0, rel=1e-12)
-    assert deep[0].Fz == pytest.approx(axial.axial_solution(n, Bi).Fz, rel=1e-12)
+    assert deep[0].Fz > axial.axial_solution(n, Bi).Fz  # the tilt lowers |Fz|
     assert abs(deep[0].grid["overlap_Fx"] / (L * d_c) - 1.0) < 0.02
+    second_order = linear_window.axial_force(n, Bi, d_c)[0]
+    assert abs(deep[0].grid["overlap_Fz"] - second_order) <= deep[0].grid["overlap_Fz_error"]
     assert deep[0].Fx_error < 0.01 * abs(deep[0].Fx)
     ratio = (deep[1].Fx_error / abs(deep[1].Fx)) / (deep[0].Fx_error / abs(deep[0].Fx))
     assert ratio == pytest.approx(0.01, rel=1e-6)
+    remainder = [(s.Fz_error - linear_window.axial_force(n, Bi, s.delta)[1]) / abs(s.Fz)
+                 for s in deep]
+    assert remainder[1] / remainder[0] == pytest.approx(1e-4, rel=1e-6)
     assert deep[0].D == pytest.approx(-(deep[0].Fx * math.sin(d_c / 4) + deep[0].Fz
                                         * math.cos(d_c / 4)), rel=1e-14)
 

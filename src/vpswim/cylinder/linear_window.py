@@ -6,29 +6,33 @@ interior-point iterate's Fx drifts by ~1 % at duality gaps of 1e-13. There the
 in-plane flow is the linear response of the exact axial flow (A7)-(A8)
 (:func:`vpswim.cylinder.axial.linear_response`, a 1D Ritz problem), so
 
-    Fx = delta L(n, Bi) + O(delta^3),   Fz = -2 pi r_p Bi + O(delta^2).
+    Fx = delta L(n, Bi) + O(delta^3),
+    Fz = F_z0(cos delta) + L ((n - 1) - n a) sin^2(delta) / 2 + O(delta^4),
 
-The O(delta^2) relative corrections are measured, not assumed: one full solve at
+the second from the homogeneity of (A6) (:mod:`vpswim.cylinder.window_axial`,
+a = d ln|L| / d ln Bi). The remainders are measured, not assumed: one full solve at
 the overlap angle delta_c (:func:`overlap_angle`) gives the relative departures
-e_x = |Fx(delta_c) / (delta_c L) - 1| and e_z = |Fz(delta_c) / Fz(0) - 1|,
-each plus the full solve's own error estimate, and below delta_c the error bars
-are e |F| (delta / delta_c)^2: they bound the correction wherever it is quadratic,
-which ``benchmarks/linear_window.py`` checks against full solves it was not
-fitted on.
+e_x = |Fx(delta_c) / (delta_c L) - 1| and e_z = |Fz(delta_c) / Fz_2(delta_c) - 1|
+(Fz_2 the second-order value), each plus the full solve's own error estimate, and
+below delta_c the error bars are e_x |Fx| (delta / delta_c)^2 and
+e_z |Fz| (delta / delta_c)^4, plus the Ritz error of L and of the delta^2 term (the
+solve at half the degree). F is even in U_x for Fz and odd for Fx, so the remainders
+are of those orders; ``benchmarks/linear_window.py`` checks both scalings against full
+solves they were not fitted on.
 """
 
 from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
 from functools import cache
 
 import numpy as np
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder.axial import axial_solution, linear_response
+from vpswim.cylinder.axial import LinearResponse, axial_solution, linear_response
 from vpswim.cylinder.solution import CylinderSolution
+from vpswim.cylinder.window_axial import leading_force, response_exponent, second_order_term
 from vpswim.cylinder.yield_surface import THETA_TABLE
 
 #: The overlap's window coordinate: the full solve is accurate there (sigma ~ s^2 / 4 is
@@ -48,10 +52,19 @@ def overlap_angle(n: float, Bi: float) -> float:
 
 
 @cache
-def _response(n: float, Bi: float) -> tuple[float, float, Callable, Callable, float]:
-    """(L, its Ritz error estimate, f, f', r_p) at (n, Bi), computed once per process."""
-    fine, half = linear_response(n, Bi, DEGREE), linear_response(n, Bi, DEGREE // 2)
-    return fine.L, abs(fine.L - half.L), fine.f, fine.df, fine.r_p
+def _response(n: float, Bi: float) -> tuple[LinearResponse, float, tuple[float, float]]:
+    """(the response at DEGREE, its a = d ln|L| / d ln Bi, (L, a) at DEGREE // 2) at
+    (n, Bi), computed once per process."""
+    fine = linear_response(n, Bi, DEGREE)
+    return fine, response_exponent(n, Bi, DEGREE)[1], response_exponent(n, Bi, DEGREE // 2)
+
+
+def axial_force(n: float, Bi: float, delta: float) -> tuple[float, float]:
+    """(Fz to second order in delta, its Ritz error): the module doc's Fz, with the
+    delta^2 term at DEGREE and its change from DEGREE // 2 as the error."""
+    fine, a, half = _response(n, Bi)
+    term = second_order_term(n, fine.L, a, delta)
+    return leading_force(n, Bi, delta) + term, abs(term - second_order_term(n, *half, delta))
 
 
 def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> CylinderSolution:
@@ -69,20 +82,23 @@ def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> Cylin
     Returns
     -------
     CylinderSolution
-        Fx = delta L, Fz = -2 pi r_p Bi, D = -(Fx sin delta + Fz cos delta) (so
+        Fx = delta L, Fz to second order (module doc), D = -(Fx sin delta + Fz cos delta) (so
         ``energy_gap`` is 0 by construction), the fields u = delta f cos(theta)/r,
         v = -delta f' sin(theta) and the axial w, gammadot, tau of (A8) on
         1 <= r <= R (the overlap's outer radius), r_yield = r_p, and Fx_error, Fz_error
         as in the module docstring.
     """
     t0 = time.perf_counter()
-    L, L_error, f, df, r_p = _response(n, Bi)
+    response, _, (L_half, _) = _response(n, Bi)
+    L, f, df, r_p = response.L, response.f, response.df, response.r_p
     axial = axial_solution(n, Bi)
     d_c = overlap.delta
     e_x = abs(overlap.Fx / (d_c * L) - 1.0) + _relative(overlap.Fx_error, overlap.Fx)
-    e_z = abs(overlap.Fz / axial.Fz - 1.0) + _relative(overlap.Fz_error, overlap.Fz)
+    e_z = (abs(overlap.Fz / axial_force(n, Bi, d_c)[0] - 1.0)
+           + _relative(overlap.Fz_error, overlap.Fz))
     q = (delta / d_c) ** 2
-    Fx, Fz = delta * L, axial.Fz
+    Fx = delta * L
+    Fz, Fz_ritz = axial_force(n, Bi, delta)
     R = float(overlap.grid.get("R", r_p))
     r = np.linspace(1.0, R, 97)
     theta = THETA_TABLE
@@ -103,8 +119,8 @@ def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> Cylin
               "delta_overlap": d_c, "overlap_Fx": overlap.Fx, "overlap_Fz": overlap.Fz,
               "overlap_Fx_error": overlap.Fx_error, "overlap_Fz_error": overlap.Fz_error,
               "e_x": e_x, "e_z": e_z},
-        Fx_error=abs(Fx) * e_x * q + delta * L_error,
-        Fz_error=abs(Fz) * e_z * q,
+        Fx_error=abs(Fx) * e_x * q + delta * abs(L - L_half),
+        Fz_error=abs(Fz) * e_z * q**2 + Fz_ritz,
     )
 
 
@@ -113,4 +129,4 @@ def _relative(error: float, value: float) -> float:
     return abs(error / value) if math.isfinite(error) and value != 0.0 else 0.0
 
 
-__all__ = ["DEGREE", "DELTA_OVERLAP", "S_OVERLAP", "overlap_angle", "solve"]
+__all__ = ["DEGREE", "DELTA_OVERLAP", "S_OVERLAP", "axial_force", "overlap_angle", "solve"]

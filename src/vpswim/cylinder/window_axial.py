@@ -14,8 +14,8 @@ where F_z0(lambda) = lambda^n F_z0(1; Bi lambda^(-n)) is the exact axial drag (A
 delta^2 term is about -F_x delta, far below |F_z|, but a solve whose F_z does not carry
 it is wrong by that much. The discrete programs of the conic solver are homogeneous in
 the same way, so the identity holds on any grid with that grid's own L and a
-(``tests/test_window_axial.py``). The solver does not use this module: it is the
-reference for F_z in the window (``benchmarks/window_fz.py``).
+(``tests/test_window_axial.py``). :mod:`vpswim.cylinder.linear_window` carries it below
+the overlap angle; ``benchmarks/window_fz.py`` checks the table's F_z against it above.
 """
 
 from __future__ import annotations
@@ -41,9 +41,18 @@ def log_slope(L: Callable[[float], float], Bi: float) -> float:
     return math.log(up / down) / (2.0 * LOG_STEP)
 
 
-def response_exponent(n: float, Bi: float) -> tuple[float, float]:
-    """(L, a): the linear response L(n, Bi) and a = d ln|L| / d ln Bi (:func:`log_slope`)."""
-    return linear_response(n, Bi).L, log_slope(lambda b: linear_response(n, b).L, Bi)
+def response_exponent(n: float, Bi: float, degree: int = 32) -> tuple[float, float]:
+    """(L, a): the linear response L(n, Bi) and a = d ln|L| / d ln Bi (:func:`log_slope`),
+    both from the Ritz solve of that ``degree``."""
+    return (linear_response(n, Bi, degree).L,
+            log_slope(lambda b: linear_response(n, b, degree).L, Bi))
+
+
+def leading_force(n: float, Bi: float, delta: float) -> float:
+    """F_z0(cos delta) = cos^n(delta) F_z0(1; Bi cos^(-n)(delta)): the exact axial drag (A8)
+    at wall speed cos(delta), by homogeneity (module doc)."""
+    c = math.cos(delta)
+    return c**n * axial_solution(n, Bi * c ** (-n)).Fz
 
 
 def axial_force(n: float, Bi: float, delta: float) -> tuple[float, float]:
@@ -52,8 +61,5 @@ def axial_force(n: float, Bi: float, delta: float) -> tuple[float, float]:
     The error is O(delta^4): relative to the delta^2 term, O(s^2) in the window
     coordinate s = alpha_n Bi^(2/(n+1)) delta of (2.10).
     """
-    c = math.cos(delta)
-    Fz0 = c**n * axial_solution(n, Bi * c ** (-n)).Fz
-    L, a = response_exponent(n, Bi)
-    term = second_order_term(n, L, a, delta)
-    return Fz0 + term, term
+    term = second_order_term(n, *response_exponent(n, Bi), delta)
+    return leading_force(n, Bi, delta) + term, term
