@@ -11,8 +11,9 @@ Fx = delta L(n, Bi) is resolved, and prints:
   below delta_c (delta_c / 2.26, the window grid's ratio) the effectivity
   |M delta^2| / (relative error bar): at most 1 where the bar holds. The bar is built from
   d(1) and the full solve's estimate alone, so the fit is an independent check of it;
-* the same for F_z against its second-order value (``linear_window.axial_force``): the
-  departures grow as delta^4 (order 4) and the bar scales as (delta / delta_c)^4.
+* the same for F_z against its second-order value (``linear_window.axial_force``), fitted
+  as a delta^2 departure like the bar (where the expansion holds it is delta^4, and the
+  fit then overstates it).
 
 Writes results/benchmarks/linear_window.json (benchmarks/_output.py).
 ``python benchmarks/linear_window.py [--resolution default] [--quick]``.
@@ -40,22 +41,22 @@ def measure(n: float, Bi: float, resolution: str) -> dict:
     sols = [conic.solve(n, Bi, k * d_c, resolution=resolution) for k in (1.0, 2.0, 4.0)]
     delta = d_c / GRID_RATIO
     below = linear_window.solve(n, Bi, delta, sols[0])
-    x = _scaling([s.Fx / (s.delta * L) - 1.0 for s in sols], 2, delta / d_c,
+    x = _scaling([s.Fx / (s.delta * L) - 1.0 for s in sols], delta / d_c,
                  below.Fx_error / abs(below.Fx))
-    z = _scaling([s.Fz / linear_window.axial_force(n, Bi, s.delta)[0] - 1.0 for s in sols], 4,
+    z = _scaling([s.Fz / linear_window.axial_force(n, Bi, s.delta)[0] - 1.0 for s in sols],
                  delta / d_c, below.Fz_error / abs(below.Fz))
     return {"n": n, "Bi": Bi, "delta_c": d_c, **x, **{f"z_{k}": v for k, v in z.items()},
             "full_Fx_error": sols[0].Fx_error, "full_Fz_error": sols[0].Fz_error,
             "converged": all(s.converged for s in sols), "seconds": time.perf_counter() - t0}
 
 
-def _scaling(dep: list[float], power: int, ratio: float, bar: float) -> dict:
+def _scaling(dep: list[float], ratio: float, bar: float) -> dict:
     """Departures d(k) at k delta_c (k = 1, 2, 4), their observed order of growth, and the
-    fitted correction M delta^power at delta = ratio delta_c against the relative ``bar``:
-    d(delta) = c + M delta^power, so d(2 d_c) - d(d_c) = (2^power - 1) M d_c^power."""
+    fitted correction M delta^2 at delta = ratio delta_c against the relative ``bar``:
+    d(delta) = c + M delta^2, so d(2 d_c) - d(d_c) = 3 M d_c^2."""
     d21, d42 = dep[1] - dep[0], dep[2] - dep[1]
     order = math.log2(d42 / d21) if d21 * d42 > 0 else math.nan
-    fitted = abs(d21) / (2**power - 1) * ratio**power
+    fitted = abs(d21) / 3.0 * ratio**2
     return {"departures": dep, "order": order, "fitted_correction": fitted, "bar": bar,
             "effectivity": fitted / bar}
 
@@ -70,7 +71,7 @@ def main() -> None:
     print(f"{'':23}  Fx: departure from delta L{'':31}|  Fz: from second order")
     print(f"{'n':>4} {'Bi':>6} {'delta_c':>9} {'d(1)':>9} {'d(2)':>9} {'d(4)':>9} "
           f"{'order':>6} {'|M d^2|':>9} {'bar':>9} {'eff':>6} | {'d(1)':>9} {'order':>6} "
-          f"{'|M d^4|':>9} {'bar':>9} {'eff':>6} {'s':>5}")
+          f"{'|M d^2|':>9} {'bar':>9} {'eff':>6} {'s':>5}")
     for n in (0.5, 1.0, 2.0):
         for Bi in Bis:
             r = measure(n, Bi, args.resolution)
