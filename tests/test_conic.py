@@ -515,8 +515,7 @@ def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> 
     Fz to second order in delta (vpswim.cylinder.window_axial); the full solve at delta_c
     agrees with delta_c L to the default preset's accuracy (~1 % in the deep window) plus the
     O(s^2) departure at s = S_OVERLAP, and with the second-order Fz within its own bar; the
-    error bars shrink as (delta / delta_c)^2 for Fx and (delta / delta_c)^4 for Fz (beside
-    the Ritz error of the delta^2 term)."""
+    error bars shrink as (delta / delta_c)^2 (beside the Ritz error of the delta^2 term)."""
     from vpswim.cylinder import linear_window
 
     Bi = 16.0
@@ -534,7 +533,7 @@ def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> 
     assert ratio == pytest.approx(0.01, rel=1e-6)
     remainder = [(s.Fz_error - linear_window.axial_force(n, Bi, s.delta)[1]) / abs(s.Fz)
                  for s in deep]
-    assert remainder[1] / remainder[0] == pytest.approx(1e-4, rel=1e-6)
+    assert remainder[1] / remainder[0] == pytest.approx(0.01, rel=1e-6)
     assert deep[0].D == pytest.approx(-(deep[0].Fx * math.sin(d_c / 4) + deep[0].Fz
                                         * math.cos(d_c / 4)), rel=1e-14)
 

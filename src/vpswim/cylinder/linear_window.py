@@ -14,11 +14,13 @@ a = d ln|L| / d ln Bi). The remainders are measured, not assumed: one full solve
 the overlap angle delta_c (:func:`overlap_angle`) gives the relative departures
 e_x = |Fx(delta_c) / (delta_c L) - 1| and e_z = |Fz(delta_c) / Fz_2(delta_c) - 1|
 (Fz_2 the second-order value), each plus the full solve's own error estimate, and
-below delta_c the error bars are e_x |Fx| (delta / delta_c)^2 and
-e_z |Fz| (delta / delta_c)^4, plus the Ritz error of L and of the delta^2 term (the
-solve at half the degree). F is even in U_x for Fz and odd for Fx, so the remainders
-are of those orders; ``benchmarks/linear_window.py`` checks both scalings against full
-solves they were not fitted on.
+below delta_c the error bars are e |F| (delta / delta_c)^2, plus the Ritz error of L and
+of the delta^2 term (the solve at half the degree). Fz is even in U_x, so its remainder
+would be O(delta^4) where the expansion holds; but at n = 2 and small Bi the converged
+full solve's delta^2 term departs from the second-order one by 12 % at s = 0.006
+(``benchmarks/error_bars.py``, deep window), so the bar allows a delta^2 departure.
+``benchmarks/linear_window.py`` checks both bars against full solves they were not
+fitted on.
 """
 
 from __future__ import annotations
@@ -120,7 +122,7 @@ def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> Cylin
               "overlap_Fx_error": overlap.Fx_error, "overlap_Fz_error": overlap.Fz_error,
               "e_x": e_x, "e_z": e_z},
         Fx_error=abs(Fx) * e_x * q + delta * abs(L - L_half),
-        Fz_error=abs(Fz) * e_z * q**2 + Fz_ritz,
+        Fz_error=abs(Fz) * e_z * q + Fz_ritz,
     )
 
 
