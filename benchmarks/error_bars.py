@@ -85,8 +85,8 @@ from _sample import REGIMES, PointLog, regime, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic, nesting, solve_cylinder
-from vpswim.cylinder.conic_program import SOLVED, solve_program
-from vpswim.cylinder.window_axial import leading_force
+from vpswim.cylinder.conic_program import SOLVED
+from vpswim.cylinder.window_axial import grid_error
 from vpswim.io import read_netcdf
 from vpswim.table.schema import validate_table
 
@@ -154,18 +154,14 @@ def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> d
 
 def axial_corrected(n: float, Bi: float, delta: float, ref: dict) -> dict:
     """``ref`` with its F_z levels less each level grid's axial error at wall speed
-    cos(delta): the w-only program on that grid (U = (0, cos delta), ``conic.discretise``)
-    minus the exact (A8) there (:func:`vpswim.cylinder.window_axial.leading_force`),
-    re-extrapolated."""
-    exact = leading_force(n, Bi, delta)
+    cos(delta) (:func:`vpswim.cylinder.window_axial.grid_error` on the w-only
+    ``conic.discretise``), re-extrapolated."""
     spec = conic._spec(DEEP_CELLS)
-    tol = ref["tol"]
     levels = []
     for nr, ntheta, Fx, Fz in ref["levels"]:
         disc = conic.discretise(n, Bi, ref["R"], {**spec, "nr": nr, "ntheta": ntheta},
                                 (0.0, 1.0))
-        axial = solve_program(disc, n, Bi, (0.0, math.cos(delta)), tol, None, None).F[1]
-        levels.append([nr, ntheta, Fx, Fz - (axial - exact)])
+        levels.append([nr, ntheta, Fx, Fz - grid_error(disc, n, Bi, delta, ref["tol"])])
     Fz, pz, ez = conic.richardson(np.array([lv[3] for lv in levels]))
     return {**ref, "Fz": Fz, "Fz_est": ez, "orders": [ref["orders"][0], None
                                                       if math.isinf(pz) else pz],

@@ -34,7 +34,12 @@ import numpy as np
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder.axial import LinearResponse, axial_solution, linear_response
 from vpswim.cylinder.solution import CylinderSolution
-from vpswim.cylinder.window_axial import leading_force, response_exponent, second_order_term
+from vpswim.cylinder.window_axial import (
+    exponent,
+    leading_force,
+    response_exponent,
+    second_order_term,
+)
 from vpswim.cylinder.yield_surface import THETA_TABLE
 
 #: The overlap's window coordinate: the full solve is accurate there (sigma ~ s^2 / 4 is
@@ -58,7 +63,7 @@ def _response(n: float, Bi: float) -> tuple[LinearResponse, float, tuple[float, 
     """(the response at DEGREE, its a = d ln|L| / d ln Bi, (L, a) at DEGREE // 2) at
     (n, Bi), computed once per process."""
     fine = linear_response(n, Bi, DEGREE)
-    return fine, response_exponent(n, Bi, DEGREE)[1], response_exponent(n, Bi, DEGREE // 2)
+    return fine, exponent(n, Bi, DEGREE), response_exponent(n, Bi, DEGREE // 2)
 
 
 def axial_force(n: float, Bi: float, delta: float) -> tuple[float, float]:

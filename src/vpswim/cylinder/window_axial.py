@@ -16,6 +16,8 @@ it is wrong by that much. The discrete programs of the conic solver are homogene
 the same way, so the identity holds on any grid with that grid's own L and a
 (``tests/test_window_axial.py``). :mod:`vpswim.cylinder.linear_window` carries it below
 the overlap angle; ``benchmarks/window_fz.py`` checks the table's F_z against it above.
+:func:`grid_error` is a grid's own error in the axial drag, which
+:func:`vpswim.cylinder.conic.axial_defect` takes out of the full solve's F_z.
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ import math
 from collections.abc import Callable
 
 from vpswim.cylinder.axial import axial_solution, linear_response
+from vpswim.cylinder.conic_discrete import Discretisation
+from vpswim.cylinder.conic_program import solve_program
 
 #: Relative step in Bi of the central difference for a = d ln|L| / d ln Bi; its O(step^2)
 #: truncation is far below the Ritz error of L.
@@ -41,11 +45,15 @@ def log_slope(L: Callable[[float], float], Bi: float) -> float:
     return math.log(up / down) / (2.0 * LOG_STEP)
 
 
+def exponent(n: float, Bi: float, degree: int = 32) -> float:
+    """a = d ln|L| / d ln Bi (:func:`log_slope`) of the Ritz solve of that ``degree``."""
+    return log_slope(lambda b: linear_response(n, b, degree).L, Bi)
+
+
 def response_exponent(n: float, Bi: float, degree: int = 32) -> tuple[float, float]:
-    """(L, a): the linear response L(n, Bi) and a = d ln|L| / d ln Bi (:func:`log_slope`),
-    both from the Ritz solve of that ``degree``."""
-    return (linear_response(n, Bi, degree).L,
-            log_slope(lambda b: linear_response(n, b, degree).L, Bi))
+    """(L, a): the linear response L(n, Bi) and its :func:`exponent`, both from the Ritz
+    solve of that ``degree``."""
+    return linear_response(n, Bi, degree).L, exponent(n, Bi, degree)
 
 
 def leading_force(n: float, Bi: float, delta: float) -> float:
@@ -53,6 +61,14 @@ def leading_force(n: float, Bi: float, delta: float) -> float:
     at wall speed cos(delta), by homogeneity (module doc)."""
     c = math.cos(delta)
     return c**n * axial_solution(n, Bi * c ** (-n)).Fz
+
+
+def grid_error(disc: Discretisation, n: float, Bi: float, delta: float, tol: float) -> float:
+    """A grid's error in the axial drag at wall speed cos(delta): the w-only program on
+    ``disc`` (restricted to the axial motion, :func:`~vpswim.cylinder.conic_discrete.restrict`)
+    at U = (0, cos delta), less the exact (A8) there (:func:`leading_force`)."""
+    return (solve_program(disc, n, Bi, (0.0, math.cos(delta)), tol).F[1]
+            - leading_force(n, Bi, delta))
 
 
 def axial_force(n: float, Bi: float, delta: float) -> tuple[float, float]:
