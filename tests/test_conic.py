@@ -9,8 +9,13 @@ import numpy as np
 import pytest
 
 from vpswim import solve_cylinder
-from vpswim.asymptotics.cylinder import FX_PLASTIC, alpha_n, powerlaw_axial_force
-from vpswim.cylinder import axial, conic, conic_program
+from vpswim.asymptotics.cylinder import (
+    FX_PLASTIC,
+    alpha_n,
+    powerlaw_axial_force,
+    window_coordinate,
+)
+from vpswim.cylinder import axial, conic, conic_program, window_axial
 
 
 def _solve(n: float, Bi: float, delta: float, resolution: str | int = "coarse"):
@@ -558,3 +563,42 @@ def test_a_refuted_level_is_re_solved_and_then_not_certified(monkeypatch) -> Non
     assert bad.grid["refutation"] > 0.0
     assert not bad.converged and "refuted" in bad.reason
     assert bad.grid["solves"] > sol.grid["solves"]
+
+
+@pytest.mark.parametrize(("n", "Bi", "delta"), [(1.0, 4096.0, 5.09e-6), (2.0, 724.0, 2.98e-4)])
+def test_window_fz_carries_the_axial_defect(n: float, Bi: float, delta: float) -> None:
+    """In the window (s ~ 0.2) the yielded zone is the axial sheath, and the levels' F_z err
+    by their grids' error in the axial drag, a staircase in where the nodes fall against the
+    yield surface r_p of (A8) that Richardson cannot see. With the axial defect taken out,
+    F_z is within its bar of the second-order value (window_axial.axial_force, off by
+    O(s^2) of its delta^2 term) and ten times closer to it than without (measured: 40-60)."""
+    sol = conic.solve(n, Bi, delta)
+    assert sol.converged, sol.reason
+    defect = sol.grid["Fz_axial_defect"]
+    assert defect != 0.0
+    second_order, term = window_axial.axial_force(n, Bi, delta)
+    s = float(window_coordinate(delta, n, Bi))
+    off = abs(sol.Fz - second_order)
+    assert off <= sol.Fz_error + s**2 * abs(term)
+    assert off <= 0.1 * abs(sol.Fz + defect - second_order)
+
+
+def test_a_transverse_yielded_zone_is_not_the_sheath() -> None:
+    """At delta = pi/4, Bi = 64 the transverse flow yields out to r ~ 3, far past the axial
+    sheath r_p = 1.18 of (A8): F_z carries no axial defect there."""
+    sol = conic.solve(1.0, 64.0, math.pi / 4)
+    assert sol.converged, sol.reason
+    assert sol.grid["Fz_axial_defect"] == 0.0
+    assert np.nanmax(sol.r_yield) - 1.0 > conic.SHEATH * (axial.plug_radius(1.0, 64.0) - 1.0)
+
+
+def test_at_low_bingham_number_the_sheath_radius_alone_does_not_decide() -> None:
+    """At Bi = 0.35, delta = 0.2 (n = 2) the transverse flow yields a zone as wide as the
+    axial sheath (the stresses of both decay as 1/r), but it carries a fifth of the
+    dissipation: the axial drag's grid error does not carry over (taking it out moved F_z
+    80 times further from a 160^2 reference), and no defect is applied."""
+    n, Bi, delta = 2.0, 2.0**-1.5, 0.2
+    sol = conic.solve(n, Bi, delta)
+    assert sol.converged, sol.reason
+    assert abs(sol.Fx * math.sin(delta)) > conic.SIGMA_TIGHT * sol.D
+    assert sol.grid["Fz_axial_defect"] == 0.0

@@ -15,8 +15,8 @@ re-solved while its yielded zone still reaches R, and refitted once to the produ
 grid's own r_y where the probe's was more than SHRINK times too wide). The probe is the
 same for every preset, so grids of one case at different resolutions share one mapping
 (unless the refit moves R), and the ``default`` and ``paper`` presets
-Richardson-extrapolate F from three of them (and D through D = -F.U). Where the
-yielded zone is the axial sheath (the reorientation window) F_z's error is mostly the
+Richardson-extrapolate F from three of them (and D through D = -F.U). Where the flow
+is the axial sheath perturbed (the reorientation window) F_z's error is mostly the
 grid's error in the axial drag, which (A8) gives exactly on every level: the extrapolated
 F_z is corrected by it, and its error bar grows by the correction (:func:`axial_defect`).
 The radial grid is uniform in log r with tanh clustering at the wall so that
@@ -112,10 +112,9 @@ SHRINK = 2.0
 #: a tolerance ten times tighter, down to MIN_TOL.
 GAP_TOL = 5e-4
 MIN_TOL = 1e-10
-#: The yielded zone is the axial sheath (A8), and F_z carries the levels' axial defect
-#: (:func:`axial_defect`), while its outer yield radius r_y has r_y - 1 <= SHEATH (r_p - 1)
-#: (benchmarks/axial_defect.py: the ratio is at most 1.6 where the sheath is the whole
-#: yielded zone, at least 2.6 where a transverse zone has opened).
+#: The yielded zone is the axial sheath (A8) while its outer yield radius r_y has
+#: r_y - 1 <= SHEATH (r_p - 1); with sigma < SIGMA_TIGHT, F_z then carries the levels' axial
+#: defect (:func:`axial_defect`; the ratio in benchmarks/axial_defect.py).
 SHEATH = 2.0
 #: While the yielded zone reaches R, R - 1 is multiplied by GROW, at most MAX_GROW times.
 GROW = 4.0
@@ -438,9 +437,14 @@ def richardson(f: np.ndarray) -> tuple[float, float, float]:
                 float(abs(d2) / (slow * (slow - 1.0)))))
 
 
-def sheath(level: _Level, n: float, Bi: float) -> bool:
-    """Whether a level's yielded zone is the axial sheath: r_y - 1 <= SHEATH (r_p - 1) on
-    every ray, r_y its outer yield radius and r_p that of the exact axial flow (A8)."""
+def axial_sheath(level: _Level, n: float, Bi: float, U: tuple[float, float]) -> bool:
+    """Whether a level's flow is the axial sheath (A8) perturbed: the transverse share of
+    the dissipation sigma = |F_x U_x| / D is below SIGMA_TIGHT, and the yielded zone is the
+    sheath, r_y - 1 <= SHEATH (r_p - 1) on every ray (r_y the outer yield radius, r_p that
+    of the exact axial flow). At low Bi the transverse zone is as wide as the sheath, so
+    the radii alone cannot tell."""
+    if U[1] == 0.0 or abs(level.res.F[0] * U[0]) >= SIGMA_TIGHT * level.D:
+        return False
     r_y = float(np.nanmax(level.r_y)) if np.isfinite(level.r_y).any() else math.inf
     return r_y - 1.0 <= SHEATH * (axial.plug_radius(n, Bi) - 1.0)
 
@@ -450,7 +454,8 @@ def axial_defect(levels: list[_Level], n: float, Bi: float, delta: float, tol: f
     """Richardson's error on the axial part of the levels' F_z: each level grid's own
     error in the axial drag (:func:`vpswim.cylinder.window_axial.grid_error`), extrapolated
     as F_z is (:func:`richardson`). It is known exactly, since the axial drag is (A8);
-    where the yielded zone is the sheath (:func:`sheath`) F_z's error is mostly this."""
+    where the flow is the axial sheath perturbed (:func:`axial_sheath`) F_z's error is
+    mostly this."""
     errors = [window_axial.grid_error(restrict(lv.disc, "axial"), n, Bi, delta, tol)
               for lv in levels]
     return richardson(np.array(errors))[0]
@@ -465,9 +470,9 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
     error estimate (:func:`richardson`) is recorded in ``grid`` (an order of None: not
     extrapolated). D takes the correction the identity D = -F.U gives it, -U.(F - F_N):
     every level satisfies the identity to its energy gap, so D's levels are a mixture of
-    Fx's and Fz's and have no order of their own. Where the finest level's yielded zone is
-    the axial sheath (:func:`sheath`) the extrapolated Fz is less the levels' axial defect
-    (:func:`axial_defect`), and its error estimate grows by the defect's size."""
+    Fx's and Fz's and have no order of their own. Where the finest level's flow is the
+    axial sheath perturbed (:func:`axial_sheath`) the extrapolated Fz is less the levels'
+    axial defect (:func:`axial_defect`), and its error estimate grows by the defect's size."""
     disc, res, r_y = fine.disc, fine.res, fine.drawn
     F, D = np.array(res.F, dtype=float), fine.D
     grid_extra: dict = {}
@@ -475,8 +480,7 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         seq = [fine, *coarse]
         (Fx_r, px, ex), (Fz_r, pz, ez) = (
             richardson(np.array([lv.res.F[k] for lv in seq])) for k in (0, 1))
-        defect = (axial_defect(seq, n, Bi, delta, tols[0])
-                  if U[1] != 0.0 and sheath(fine, n, Bi) else 0.0)
+        defect = axial_defect(seq, n, Bi, delta, tols[0]) if axial_sheath(fine, n, Bi, U) else 0.0
         Fz_r, ez = Fz_r - defect, ez + abs(defect)
         D = fine.D - (Fx_r - F[0]) * U[0] - (Fz_r - F[1]) * U[1]
         grid_extra = {"richardson_orders": [None if math.isinf(p) else p for p in (px, pz)],
