@@ -19,7 +19,8 @@ and prints the sheath ratio (r_y - 1) / (r_p - 1), the defect, and F_z without a
 against the logged reference (160^2 and its halvings, on the default's R), each difference
 with its bar; and the same against the reference less its own levels' axial defect (the
 reference's own error estimate is printed beside). The summary gives the largest ratio
-among the points where the defect is applied, the smallest among the others, how often
+among the points where the defect is applied, the smallest among the others with
+sigma < SIGMA_TIGHT, how often
 the defect brought F_z closer to each reference, and the bars' hold counts, in
 results/benchmarks/axial_defect.json.
 """
@@ -79,17 +80,19 @@ def main(argv: list[str] | None = None) -> int:
             and overlap_angle(r["n"], r["Bi"]) <= r["delta"] < 0.5 * math.pi]
     with multiprocessing.Pool(max(1, args.jobs)) as pool:
         rows = pool.map(point, recs)
-    print(f"{'regime':>9} {'n':>4} {'Bi':>8} {'delta':>9} {'s':>8} {'ratio':>7} {'defect':>9} | "
+    print(f"{'regime':>9} {'n':>4} {'Bi':>8} {'delta':>9} {'s':>8} {'sigma':>8} {'ratio':>7} "
+          f"{'defect':>9} | "
           f"{'raw-ref':>9} {'bar':>8} | {'F_z-ref':>9} {'bar':>8} | {'raw-ref*':>9} "
           f"{'F_z-ref*':>9} {'ref est':>8}")
     for r in sorted(rows, key=lambda r: r["ratio"]):
         print(f"{r['regime']:>9} {r['n']:4g} {r['Bi']:8.4g} {r['delta']:9.3g} {r['s']:8.3g} "
-              f"{r['ratio']:7.3g} {r['defect']:+9.2e} | {r['Fz_raw'] - r['ref']:+9.2e} "
+              f"{r['sigma']:8.2e} {r['ratio']:7.3g} {r['defect']:+9.2e} | "
+              f"{r['Fz_raw'] - r['ref']:+9.2e} "
               f"{r['bar_raw']:8.2e} | {r['Fz'] - r['ref']:+9.2e} {r['bar']:8.2e} | "
               f"{r['Fz_raw'] - r['ref_corrected']:+9.2e} {r['Fz'] - r['ref_corrected']:+9.2e} "
               f"{r['ref_est']:8.2e}")
     on = [r for r in rows if r["sheath"]]
-    off = [r for r in rows if not r["sheath"]]
+    off = [r for r in rows if not r["sheath"] and r["sigma"] < conic.SIGMA_TIGHT]
 
     def closer(key: str) -> int:
         return sum(abs(r["Fz"] - r[key]) <= abs(r["Fz_raw"] - r[key]) for r in on)
@@ -108,7 +111,8 @@ def main(argv: list[str] | None = None) -> int:
     }
     print(f"sheath (defect applied) at {len(on)} of {len(rows)} points: ratio at most "
           f"{summary['largest_ratio_sheath']:.3g} there, at least "
-          f"{summary['smallest_ratio_other']:.3g} elsewhere (SHEATH = {conic.SHEATH:g})")
+          f"{summary['smallest_ratio_other']:.3g} at the others with sigma < SIGMA_TIGHT "
+          f"(SHEATH = {conic.SHEATH:g})")
     print(f"F_z closer with the defect: {summary['closer_to_reference']}/{len(on)} against "
           f"the reference, {summary['closer_to_corrected_reference']}/{len(on)} against the "
           f"corrected one; bars hold {summary['holds_raw']}/{len(on)} without the defect, "

@@ -114,7 +114,9 @@ GAP_TOL = 5e-4
 MIN_TOL = 1e-10
 #: The yielded zone is the axial sheath (A8) while its outer yield radius r_y has
 #: r_y - 1 <= SHEATH (r_p - 1); with sigma < SIGMA_TIGHT, F_z then carries the levels' axial
-#: defect (:func:`axial_defect`; the ratio in benchmarks/axial_defect.py).
+#: defect (:func:`axial_defect`). benchmarks/axial_defect.py: on the error-bar sample the
+#: ratio is at most 1.78 where it is applied (13 points), at least 17 at the 4 other
+#: points with sigma < 1e-2 (a transverse zone has opened there).
 SHEATH = 2.0
 #: While the yielded zone reaches R, R - 1 is multiplied by GROW, at most MAX_GROW times.
 GROW = 4.0
