@@ -7,15 +7,16 @@ Usage::
 
 A level's error in F_z has a part known exactly: its grid's error in the axial drag, the
 w-only program at U = (0, cos delta) less (A8) (:func:`vpswim.cylinder.window_axial.grid_error`).
-Where the yielded zone is the axial sheath it is most of the error, and the default solve
+Where the flow is the axial sheath perturbed it is most of the error, and the default solve
 takes the Richardson extrapolation of it (the axial defect,
 :func:`vpswim.cylinder.conic.axial_defect`) out of F_z and adds its size to the bar. The
-rule (:func:`vpswim.cylinder.conic.sheath`) is that the finest level's outer yield radius
-r_y has r_y - 1 <= SHEATH (r_p - 1), r_p the exact axial one (A8).
+rule (:func:`vpswim.cylinder.conic.axial_sheath`) is that the finest level's
+sigma = |F_x U_x| / D is below SIGMA_TIGHT and its outer yield radius r_y has
+r_y - 1 <= SHEATH (r_p - 1), r_p the exact axial one (A8).
 
 For every point of a log of ``benchmarks/error_bars.py`` that the full solve serves
 (delta_c <= delta < pi/2, ``linear_window.overlap_angle``) this solves the default preset
-and prints the sheath ratio (r_y - 1) / (r_p - 1), the defect, and F_z without and with it
+and prints sigma, the sheath ratio (r_y - 1) / (r_p - 1), the defect, and F_z without and with it
 against the logged reference (160^2 and its halvings, on the default's R), each difference
 with its bar; and the same against the reference less its own levels' axial defect (the
 reference's own error estimate is printed beside). The summary gives the largest ratio
@@ -34,19 +35,15 @@ import multiprocessing
 
 import numpy as np
 from _output import write_result
+from error_bars import level_errors
 
 from vpswim.cylinder import axial, conic
 from vpswim.cylinder.linear_window import overlap_angle
-from vpswim.cylinder.window_axial import grid_error
 
 
 def reference_defect(n: float, Bi: float, delta: float, ref: dict) -> float:
     """The logged reference's own axial defect: its levels' grid errors, extrapolated."""
-    spec = conic._spec(ref["levels"][0][1])
-    errors = [grid_error(conic.discretise(n, Bi, ref["R"], {**spec, "nr": nr, "ntheta": nt},
-                                          (0.0, 1.0)), n, Bi, delta, ref["tol"])
-              for nr, nt, _, _ in ref["levels"]]
-    return conic.richardson(np.array(errors))[0]
+    return conic.richardson(np.array(level_errors(n, Bi, delta, ref)))[0]
 
 
 def point(rec: dict) -> dict:

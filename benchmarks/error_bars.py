@@ -152,16 +152,20 @@ def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> d
             "tol": tol, "inside": fine.inside, "cpu": time.process_time() - t0}
 
 
-def axial_corrected(n: float, Bi: float, delta: float, ref: dict) -> dict:
-    """``ref`` with its F_z levels less each level grid's axial error at wall speed
-    cos(delta) (:func:`vpswim.cylinder.window_axial.grid_error` on the w-only
-    ``conic.discretise``), re-extrapolated."""
+def level_errors(n: float, Bi: float, delta: float, ref: dict) -> list[float]:
+    """Each ``ref`` level grid's axial error at wall speed cos(delta)
+    (:func:`vpswim.cylinder.window_axial.grid_error` on the w-only ``conic.discretise``)."""
     spec = conic._spec(DEEP_CELLS)
-    levels = []
-    for nr, ntheta, Fx, Fz in ref["levels"]:
-        disc = conic.discretise(n, Bi, ref["R"], {**spec, "nr": nr, "ntheta": ntheta},
-                                (0.0, 1.0))
-        levels.append([nr, ntheta, Fx, Fz - grid_error(disc, n, Bi, delta, ref["tol"])])
+    return [grid_error(conic.discretise(n, Bi, ref["R"], {**spec, "nr": nr, "ntheta": nt},
+                                        (0.0, 1.0)), n, Bi, delta, ref["tol"])
+            for nr, nt, _, _ in ref["levels"]]
+
+
+def axial_corrected(n: float, Bi: float, delta: float, ref: dict) -> dict:
+    """``ref`` with its F_z levels less each level grid's axial error (:func:`level_errors`),
+    re-extrapolated."""
+    levels = [[nr, nt, Fx, Fz - e] for (nr, nt, Fx, Fz), e
+              in zip(ref["levels"], level_errors(n, Bi, delta, ref), strict=True)]
     Fz, pz, ez = conic.richardson(np.array([lv[3] for lv in levels]))
     return {**ref, "Fz": Fz, "Fz_est": ez, "orders": [ref["orders"][0], None
                                                       if math.isinf(pz) else pz],
