@@ -89,7 +89,8 @@ GDOT_TOL = 1e-4
 #: the 0.3 % accuracy target (benchmarks/yield_radius.py).
 TAIL_SHARE = 1e-3
 #: Clarabel's relative gap and feasibility tolerance: DEFAULT_TOL, or DEFAULT_TOL_POWER for
-#: n != 1 (rotated cones) at delta < SMALL_DELTA (benchmarks/window_tolerance.py).
+#: n != 1 (rotated cones) at delta < SMALL_DELTA (benchmarks/window_tolerance.py; ten times
+#: looser saves 6 % and moves the window's forces by half a bar: tolerance_cost.py).
 DEFAULT_TOL = 1e-8
 DEFAULT_TOL_POWER = 1e-9
 SMALL_DELTA = 0.1
