@@ -25,10 +25,17 @@ three plain grids with ``--ref-cells`` = K, K/2, K/4 azimuthal cells on the defa
 solution's outer radius R and radial mapping, with its Clarabel tolerances; the radial
 cells are K/40 times the default's finest (so twice K where the default doubles them past
 the window's edge, ``conic.EDGE_BAND``), so K = 160 is two refinements finer than the
-default's 40, 20, 10 in both directions. Where the finest reference grid's energy gap
-exceeds ``conic.GAP_TOL`` the three are re-solved ten times tighter with refinement, as
-``conic.solve`` does. In the deep window the reference is the full solve on the R of a
-plain 40 x 40 solve; where sigma = |Fx sin delta| / D < ``--sigma-min`` (1e-6) the
+default's 40, 20, 10 in both directions. The reference grids are solved with Clarabel's
+iterative refinement of its KKT solves (``conic.solve`` leaves it off on its own grids,
+where it moves F little: ``benchmarks/tolerance_cost.py --refine``). On these finer grids
+a solve without it can end "Solved" far from its grid's minimiser (the axial program on
+160 x 160 cells: ``benchmarks/axial_symmetry.py``); at n = 2, Bi = 2896, delta = 1.32e-4
+on 160 x 160 cells, refinement moves F_x by 0.6 % and F_z by 9e-5, from a duality gap of
+2e-14. A reference logged without it is solved again where sigma = |Fx sin delta| / D is
+below ``--refine-below`` (default: everywhere), smallest sigma first. Where the finest
+reference grid's energy gap exceeds ``conic.GAP_TOL`` the three are re-solved ten times
+tighter, as ``conic.solve`` does. In the deep window the reference is the full solve on the
+R of a plain 40 x 40 solve; where sigma = |Fx sin delta| / D < ``--sigma-min`` (1e-6) the
 interior-point iterate's Fx is not trustworthy and the point is skipped (counted as such).
 As sigma is at most about delta^2 there, the deep window is sampled at delta^2 >=
 ``--sigma-min`` only (its low-Bi rows, where delta_c = 0.02): smaller delta, and the deep
@@ -123,11 +130,14 @@ def motion(delta: float) -> tuple[float, float]:
     return (1.0, 0.0) if delta == 0.5 * math.pi else (math.sin(delta), math.cos(delta))
 
 
-def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> dict:
+def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int,
+              refine: bool | None = True) -> dict:
     """Richardson over plain grids of ``cells``, /2, /4 azimuthal cells on the R of
-    ``mapping`` (a solution's ``grid``), radial cells ``cells / ntheta`` times its own."""
+    ``mapping`` (a solution's ``grid``), radial cells ``cells / ntheta`` times its own,
+    with iterative refinement ``refine`` (None: the mapping's own setting)."""
     U, R = motion(delta), mapping["R"]
-    tol, gap, refine = mapping["clarabel_tol"]
+    tol, gap, own = mapping["clarabel_tol"]
+    refine = own if refine is None else refine
     nr = mapping["nr"] * cells // mapping["ntheta"]
     spec = conic._spec(cells)
     t0 = time.process_time()
@@ -149,7 +159,8 @@ def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int) -> d
             "levels": [[lv.disc.r.size - 1, lv.disc.theta.size - 1, float(lv.res.F[0]),
                         float(lv.res.F[1])] for lv in levels],
             "R": R, "energy_gap": energy_gap, "status": [lv.res.status for lv in levels],
-            "tol": tol, "inside": fine.inside, "cpu": time.process_time() - t0}
+            "tol": tol, "refine": refine, "inside": fine.inside,
+            "cpu": time.process_time() - t0}
 
 
 def level_errors(n: float, Bi: float, delta: float, ref: dict) -> list[float]:
@@ -184,11 +195,8 @@ def solve_point(task: tuple) -> dict:
     where it has them at the same reference cells."""
     name, n, Bi, delta, tabulated, cells, sigma_min, alg2, prior = task
     sol = None
-    if prior is not None:
+    if prior is not None:  # a logged point whose reference is to be solved (again)
         rec = {**prior, "default": tabulated or prior["solved"]}
-        if "reference" not in rec:  # --recheck: the reference again, with its certificate
-            sol = conic.solve(n, Bi, delta)
-            rec["reference"] = reference(n, Bi, delta, sol.grid, cells)
     else:
         rec = {"regime": name, "n": n, "Bi": Bi, "delta": delta,
                "s": float(window_coordinate(delta, n, Bi))}
@@ -199,17 +207,20 @@ def solve_point(task: tuple) -> dict:
         rec["default"] = tabulated or rec["solved"]
         F = rec["default"]
         rec["sigma"] = abs(F["Fx"] * math.sin(delta)) / F["D"]
-        if name == "deep" and rec["sigma"] < sigma_min:
-            rec["reference"] = None
+    if name == "deep" and rec["sigma"] < sigma_min:
+        rec["reference"] = None
+    elif "reference" not in rec:
+        if name == "deep":
+            mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS)
         else:
-            mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS) if name == "deep" else sol
-            rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
+            mapping = sol = sol or conic.solve(n, Bi, delta)
+        rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
     if name == "deep" and rec["reference"] is not None and "Fz_raw" not in rec["reference"]:
         rec["reference"] = axial_corrected(n, Bi, delta, rec["reference"])
     if name != "deep" and "default_levels" not in rec and rec.get("reference") is not None:
         mapping = (sol or conic.solve(n, Bi, delta)).grid
         rec["default_levels"] = {k: v for k, v in reference(n, Bi, delta, mapping,
-                                                            mapping["ntheta"]).items()
+                                                            mapping["ntheta"], None).items()
                                  if k in ("excess", "refuted", "levels", "status")}
     if alg2 and "alg2" not in rec:
         t0 = time.process_time()
@@ -359,6 +370,9 @@ def main(argv: list[str] | None = None) -> int:
                    help="regimes whose logged references lacking the nested-level check are "
                         "solved again with it")
     p.add_argument("--points", default="results/benchmarks/error_bars.points.jsonl")
+    p.add_argument("--refine-below", type=float, default=math.inf,
+                   help="solve again a logged reference without iterative refinement where "
+                        "sigma is below this")
     args = p.parse_args(argv)
     if unknown := set(args.regimes) - set(REGIMES):
         p.error(f"--regimes: unknown {', '.join(sorted(unknown))}; allowed {', '.join(REGIMES)}")
@@ -390,14 +404,18 @@ def main(argv: list[str] | None = None) -> int:
         checked = prior is not None and (prior["reference"] is None or (
             ("default_levels" in prior or (pt[0] == "deep" and "Fz_raw" in prior["reference"]))
             and (pt[0] not in args.recheck or "excess" in prior["reference"])))
-        if prior is not None and pt[0] in args.recheck and "excess" not in (
-                prior["reference"] or {"excess": None}):
+        ref = (prior or {}).get("reference") or {"excess": None, "refine": True}
+        unrefined = (prior is not None and not ref.get("refine")
+                     and prior["sigma"] < args.refine_below)
+        if prior is not None and ((pt[0] in args.recheck and "excess" not in ref) or unrefined):
             prior = {k: v for k, v in prior.items() if k != "reference"}
+            checked = False
         if checked and ("alg2" in prior or pt not in alg2):
             ready.append({**prior, "default": table.get(pt[1:]) or prior["solved"]})
         else:
             tasks.append((*pt, table.get(pt[1:]), args.ref_cells, args.sigma_min, pt in alg2,
                           prior))
+    tasks.sort(key=lambda task: (task[-1] or {}).get("sigma", math.inf))
     print(f"{len(points)} points ({len(ready)} done before), reference "
           f"{args.ref_cells}/{args.ref_cells // 2}/{args.ref_cells // 4} cells, "
           f"values from {args.table or 'conic.solve (default)'}")

@@ -15,6 +15,10 @@ those limits in nr; beside them the ``default`` value and its bar, and with ``--
 ALG2 ``default`` solve (its energy gap certifies it; it reports no bar). The defaults are
 the figure-9(a) point n = 1, Bi = 1024, delta = 3 pi / 8, where the ``default`` preset's
 F_z was found 1.5 % from ALG2 (about 2 CPU-minutes for the plain grids, 6 with ALG2).
+Below the overlap angle delta_c the ``default`` value is the linear response (App. A.2),
+which solves no grid: the plain grids are then solved on the R and tolerances of a plain
+``DEEP_CELLS`` x ``DEEP_CELLS`` solve (as ``error_bars.py`` does there), and each F_x is
+also printed as F_x / (delta L) - 1, its relative departure from the linear response.
 The matrices go to results/benchmarks/grid_anisotropy.json.
 """
 
@@ -27,6 +31,7 @@ import time
 import numpy as np
 from _output import write_result
 from _sample import floats
+from error_bars import DEEP_CELLS
 
 from vpswim.cylinder import conic, solve_cylinder
 
@@ -65,7 +70,9 @@ def main(argv: list[str] | None = None) -> int:
     n, Bi, delta = args.n, args.bi, args.delta
     nrs, nths = [int(k) for k in args.nr], [int(k) for k in args.ntheta]
     default = solve_cylinder(n, Bi, delta, method="conic", resolution="default")
-    R, tols = default.grid["R"], default.grid["clarabel_tol"]
+    linear = bool(default.grid.get("linear_response"))
+    mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS).grid if linear else default.grid
+    R, tols = mapping["R"], mapping["clarabel_tol"]
     print(f"n = {n:g}, Bi = {Bi:g}, delta = {delta:.6g}: default Fx = {default.Fx:.6g} "
           f"+- {default.Fx_error:.3g}, Fz = {default.Fz:.6g} +- {default.Fz_error:.3g} "
           f"on R = {R:.4g}", flush=True)
@@ -74,9 +81,12 @@ def main(argv: list[str] | None = None) -> int:
     for i, nr in enumerate(nrs):
         for j, nt in enumerate(nths):
             F[0, i, j], F[1, i, j], cpu[i, j] = plain(n, Bi, delta, R, tols, nr, nt)
+            departure = (f"  (Fx / (delta L) - 1 = {F[0, i, j] / default.Fx - 1.0:+.2e})"
+                         if linear else "")
             print(f"  {nr:4d} x {nt:4d}: Fx = {F[0, i, j]:.7g}  Fz = {F[1, i, j]:.7g}  "
-                  f"({cpu[i, j]:.1f} s)", flush=True)
+                  f"({cpu[i, j]:.1f} s){departure}", flush=True)
     result: dict = {"n": n, "Bi": Bi, "delta": delta, "R": R, "nr": nrs, "ntheta": nths,
+                    "linear_response": linear,
                     "cpu_s": cpu.tolist(),
                     "default": {"Fx": default.Fx, "Fz": default.Fz,
                                 "Fx_error": default.Fx_error, "Fz_error": default.Fz_error}}

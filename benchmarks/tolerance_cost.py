@@ -1,22 +1,25 @@
-"""What Clarabel's plain tolerance costs and what it buys: the full solve at two settings.
+"""What Clarabel's settings cost and what they buy: the full solve at two settings.
 
 Usage::
 
-    python benchmarks/tolerance_cost.py [--factor 10] [--per-regime 6] [--seed 7]
+    python benchmarks/tolerance_cost.py [--factor 10 | --refine] [--per-regime 6] [--seed 7]
                                         [--config config.yaml]
 
 Draws a stratified sample of the table grid of ``--config`` (``error_bars.sample``, every
 regime but the deep window, whose points are the linear response and solve no program)
 and solves each point with ``conic.solve`` twice: at the present ``conic.DEFAULT_TOL`` and
-``conic.DEFAULT_TOL_POWER``, and with both multiplied by ``--factor``, in alternating
-order so that the machine's drift falls on both. The tight window gap
+``conic.DEFAULT_TOL_POWER``, and with both multiplied by ``--factor`` (or, with
+``--refine``, at the same tolerances with iterative refinement of every KKT solve, which
+``conic_program.solve_program`` otherwise leaves off for most first attempts), in
+alternating order so that the machine's drift falls on both. The tight window gap
 (``conic.WINDOW_GAP_TOL``, where sigma < ``conic.SIGMA_TIGHT``) is the same in both.
 
 Per point it prints the two times, iterations and solves, and how far each force moved,
 as a share of |F| and of the present setting's error bar; then per regime and overall the
-time ratio (looser / present), the largest moves, and whether every point stayed
-certified. The result goes to results/benchmarks/tolerance_cost.json. It measures
-``conic.DEFAULT_TOL`` and ``DEFAULT_TOL_POWER`` (docs/solver.md, "Tolerances").
+time ratio (variant / present), the largest moves, and whether every point stayed
+certified. The result goes to results/benchmarks/tolerance_cost.json (with ``--refine``,
+tolerance_cost_refine.json). It measures ``conic.DEFAULT_TOL`` and ``DEFAULT_TOL_POWER``
+and the refinement rule on the ``default`` grids (docs/solver.md, "Tolerances").
 """
 
 from __future__ import annotations
@@ -34,12 +37,14 @@ from error_bars import sample
 from vpswim.cylinder import conic
 
 
-def solve_at(n: float, Bi: float, delta: float, factor: float, base: tuple[float, float]):
-    """``conic.solve`` with both plain tolerances ``factor`` times ``base``; (solution, s)."""
+def solve_at(n: float, Bi: float, delta: float, factor: float, base: tuple[float, float],
+             refine: bool | None = None):
+    """``conic.solve`` with both plain tolerances ``factor`` times ``base`` and ``refine``;
+    (solution, seconds)."""
     conic.DEFAULT_TOL, conic.DEFAULT_TOL_POWER = base[0] * factor, base[1] * factor
     try:
         start = time.perf_counter()
-        sol = conic.solve(n, Bi, delta)
+        sol = conic.solve(n, Bi, delta, refine=refine)
         return sol, time.perf_counter() - start
     finally:
         conic.DEFAULT_TOL, conic.DEFAULT_TOL_POWER = base
@@ -49,6 +54,8 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--config", default="config.yaml")
     p.add_argument("--factor", type=float, default=10.0)
+    p.add_argument("--refine", action="store_true",
+                   help="compare with iterative refinement on, at the present tolerances")
     p.add_argument("--per-regime", type=int, default=6)
     p.add_argument("--seed", type=int, default=7)
     args = p.parse_args(argv)
@@ -56,14 +63,15 @@ def main(argv: list[str] | None = None) -> int:
     points = [pt for pt in sample(ns, bis, deltas, args.per_regime, args.seed, 1.0)
               if pt[0] != "deep"]
     base = (conic.DEFAULT_TOL, conic.DEFAULT_TOL_POWER)
+    variant = (1.0, True) if args.refine else (args.factor, None)
     print(f"# {len(points)} points; tolerances {base[0]:.0e}, {base[1]:.0e} against "
-          f"{args.factor:g} times them")
+          + ("refinement on" if args.refine else f"{args.factor:g} times them"))
     rows = []
     for i, (name, n, Bi, delta) in enumerate(points):
-        factors = (1.0, args.factor) if i % 2 == 0 else (args.factor, 1.0)
-        runs = dict(zip(factors, (solve_at(n, Bi, delta, f, base) for f in factors),
+        settings = [(1.0, None), variant][:: 1 if i % 2 == 0 else -1]
+        runs = dict(zip(settings, (solve_at(n, Bi, delta, f, base, r) for f, r in settings),
                         strict=True))
-        (now, t_now), (loose, t_loose) = runs[1.0], runs[args.factor]
+        (now, t_now), (loose, t_loose) = runs[(1.0, None)], runs[variant]
         size = math.hypot(now.Fx, now.Fz)
         moves = [abs(loose.Fx - now.Fx), abs(loose.Fz - now.Fz)]
         bars = [now.Fx_error, now.Fz_error]
@@ -93,8 +101,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"# {name:10s} {s['points']:3d} points: time ratio {s['ratio']:.3f}; largest move "
               f"{s['max_move_of_F']:.1e} of |F|, {s['max_move_of_bar']:.2e} of the bar; "
               f"certified {s['certified'][0]} -> {s['certified'][1]}")
-    write_result(__file__, {"factor": args.factor, "tolerances": list(base),
-                            "summary": summary, "points": rows})
+    write_result(__file__.replace(".py", "_refine.py") if args.refine else __file__,
+                 {"factor": variant[0], "refine": args.refine, "tolerances": list(base),
+                  "summary": summary, "points": rows})
     return 0
 
 
