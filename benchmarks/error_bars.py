@@ -469,7 +469,9 @@ def _same_reference(rec: dict, args: argparse.Namespace) -> bool:
     ref = rec["reference"]
     if ref is None:
         return rec["sigma"] < args.sigma_min
-    return ref["levels"][0][1] == args.ref_cells
+    # at delta = pi/2 the grid is the fore-aft half: half the azimuthal cells, rounded up
+    half = rec["delta"] == 0.5 * math.pi
+    return ref["levels"][0][1] == (-(-args.ref_cells // 2) if half else args.ref_cells)
 
 
 if __name__ == "__main__":
