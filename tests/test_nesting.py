@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from vpswim.cylinder import conic, nesting
-from vpswim.cylinder.conic_program import SOLVED
+from vpswim.cylinder.conic_program import SOLVED, solve_program
 
 
 def _level(n: float, Bi: float, delta: float, nr: int, ntheta: int, R: float = 4.0):
@@ -52,6 +52,27 @@ def test_a_solved_fine_grid_is_below_the_prolonged_coarse_one(n: float, Bi: floa
     assert fine.res.status in SOLVED
     ex = nesting.excess(fine.disc, fine.res.y, [(coarse.disc, coarse.res.y)], n, Bi, U)
     assert ex <= fine.res.gap + 1e-12
+
+
+@pytest.mark.parametrize("n", [1.0, 2.0])
+def test_the_axial_minimum_is_the_axisymmetric_one(n: float) -> None:
+    """Axial motion under the "quarter" rule: J_h is convex and invariant under a rotation
+    by one azimuthal cell, so its minimum on nr x ntheta cells is that of an axisymmetric w,
+    which has the same J_h on nr x 4 cells. The two solves' J_h agree within their gaps
+    (benchmarks/axial_symmetry.py: on fine grids an unrefined solve misses this by far).
+    Not at n = 1/2: there the rotated-cone solves end AlmostSolved with J_h above the
+    minimum by more than their gap even on these grids (4e-9 against 6e-10), which is the
+    solver's limit the window's edge meets (docs/validation.md, "Known limits")."""
+    Bi, R, U = 100.0, 1.5, (0.0, 1.0)
+    solves = []
+    for ntheta in (4, 16):
+        disc = conic.discretise(n, Bi, R, {**conic.PRESETS["default"], "nr": 12,
+                                           "ntheta": ntheta, "quadrature": "quarter"}, U)
+        solves.append((disc, solve_program(disc, n, Bi, U, 1e-11, refine=True)))
+    (ring, a), (full, b) = solves
+    assert a.status in SOLVED and b.status in SOLVED
+    excess = nesting.excess(full, b.y, [(ring, a.y)], n, Bi, U)
+    assert abs(excess) <= max(a.gap, b.gap) + 1e-12
 
 
 def test_excess_sees_a_point_that_is_not_the_minimiser() -> None:
