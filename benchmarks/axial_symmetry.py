@@ -38,6 +38,12 @@ VARIANTS = ((1e-9, False), (1e-9, True), (1e-11, True))
 AXIAL = (0.0, 1.0)
 
 
+def axial_program(n: float, Bi: float, R: float, nr: int, ntheta: int, quadrature: str):
+    """The w-only program (``conic.discretise`` at U = (0, 1)) on nr x ntheta cells."""
+    return conic.discretise(n, Bi, R, {**conic._spec(nr), "ntheta": ntheta,
+                                       "quadrature": quadrature}, AXIAL)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--n", type=float, default=2.0)
@@ -55,12 +61,9 @@ def main(argv: list[str] | None = None) -> int:
     rows = []
     for quadrature in args.quadratures.split(","):
         for nr, nt in grids:
-            def disc(ntheta: int, nr: int = nr, quadrature: str = quadrature):
-                return conic.discretise(n, Bi, R, {**conic._spec(nr), "ntheta": ntheta,
-                                                   "quadrature": quadrature}, AXIAL)
-            ring = disc(4)
+            ring = axial_program(n, Bi, R, nr, 4, quadrature)
             minimum = solve_program(ring, n, Bi, AXIAL, 1e-11, refine=True)
-            fine = disc(nt)
+            fine = axial_program(n, Bi, R, nr, nt, quadrature)
             for tol, refine in VARIANTS:
                 res = solve_program(fine, n, Bi, AXIAL, tol, refine=refine)
                 excess = nesting.excess(fine, res.y, [(ring, minimum.y)], n, Bi, AXIAL)

@@ -130,6 +130,15 @@ def motion(delta: float) -> tuple[float, float]:
     return (1.0, 0.0) if delta == 0.5 * math.pi else (math.sin(delta), math.cos(delta))
 
 
+def reference_grid(n: float, Bi: float, delta: float, default) -> dict:
+    """The grid (R, mapping, tolerances) references are solved on: the ``default``
+    solution's, or below delta_c, where the default is the linear response and solves no
+    grid, that of a plain DEEP_CELLS x DEEP_CELLS solve."""
+    if default.grid.get("linear_response"):
+        return conic.solve(n, Bi, delta, resolution=DEEP_CELLS).grid
+    return default.grid
+
+
 def reference(n: float, Bi: float, delta: float, mapping: dict, cells: int,
               refine: bool | None = True) -> dict:
     """Richardson over plain grids of ``cells``, /2, /4 azimuthal cells on the R of
@@ -210,11 +219,8 @@ def solve_point(task: tuple) -> dict:
     if name == "deep" and rec["sigma"] < sigma_min:
         rec["reference"] = None
     elif "reference" not in rec:
-        if name == "deep":
-            mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS)
-        else:
-            mapping = sol = sol or conic.solve(n, Bi, delta)
-        rec["reference"] = reference(n, Bi, delta, mapping.grid, cells)
+        sol = sol or conic.solve(n, Bi, delta)
+        rec["reference"] = reference(n, Bi, delta, reference_grid(n, Bi, delta, sol), cells)
     if name == "deep" and rec["reference"] is not None and "Fz_raw" not in rec["reference"]:
         rec["reference"] = axial_corrected(n, Bi, delta, rec["reference"])
     if name != "deep" and "default_levels" not in rec and rec.get("reference") is not None:
@@ -401,15 +407,11 @@ def main(argv: list[str] | None = None) -> int:
         prior = log.get(pt[1:])
         if prior is not None and not _same_reference(prior, args):
             prior = None
-        checked = prior is not None and (prior["reference"] is None or (
-            ("default_levels" in prior or (pt[0] == "deep" and "Fz_raw" in prior["reference"]))
-            and (pt[0] not in args.recheck or "excess" in prior["reference"])))
-        ref = (prior or {}).get("reference") or {"excess": None, "refine": True}
-        unrefined = (prior is not None and not ref.get("refine")
-                     and prior["sigma"] < args.refine_below)
-        if prior is not None and ((pt[0] in args.recheck and "excess" not in ref) or unrefined):
+        if prior is not None and _stale_reference(prior, pt[0], args):
             prior = {k: v for k, v in prior.items() if k != "reference"}
-            checked = False
+        checked = prior is not None and "reference" in prior and (
+            prior["reference"] is None or "default_levels" in prior
+            or (pt[0] == "deep" and "Fz_raw" in prior["reference"]))
         if checked and ("alg2" in prior or pt not in alg2):
             ready.append({**prior, "default": table.get(pt[1:]) or prior["solved"]})
         else:
@@ -462,6 +464,15 @@ def _moved(rec: dict) -> bool:
     """Whether the tabulated value differs from this code's default solve (by 1e-6 |F|)."""
     F, G = rec["default"], rec["solved"]
     return max(abs(F[c] - G[c]) for c in ("Fx", "Fz")) > 1e-6 * math.hypot(G["Fx"], G["Fz"])
+
+
+def _stale_reference(rec: dict, name: str, args: argparse.Namespace) -> bool:
+    """Whether a logged record's reference is to be solved again: in a ``--recheck`` regime
+    without the nested-level check, or without iterative refinement where sigma is below
+    ``--refine-below``."""
+    ref = rec["reference"]
+    return ref is not None and ((name in args.recheck and "excess" not in ref)
+                                or (not ref.get("refine") and rec["sigma"] < args.refine_below))
 
 
 def _same_reference(rec: dict, args: argparse.Namespace) -> bool:

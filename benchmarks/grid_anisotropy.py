@@ -17,7 +17,7 @@ the figure-9(a) point n = 1, Bi = 1024, delta = 3 pi / 8, where the ``default`` 
 F_z was found 1.5 % from ALG2 (about 2 CPU-minutes for the plain grids, 6 with ALG2).
 Below the overlap angle delta_c the ``default`` value is the linear response (App. A.2),
 which solves no grid: the plain grids are then solved on the R and tolerances of a plain
-``DEEP_CELLS`` x ``DEEP_CELLS`` solve (as ``error_bars.py`` does there), and each F_x is
+40 x 40 solve (``error_bars.reference_grid``), and each F_x is
 also printed as F_x / (delta L) - 1, its relative departure from the linear response.
 The matrices go to results/benchmarks/grid_anisotropy.json.
 """
@@ -31,7 +31,7 @@ import time
 import numpy as np
 from _output import write_result
 from _sample import floats
-from error_bars import DEEP_CELLS
+from error_bars import reference_grid
 
 from vpswim.cylinder import conic, solve_cylinder
 
@@ -71,7 +71,7 @@ def main(argv: list[str] | None = None) -> int:
     nrs, nths = [int(k) for k in args.nr], [int(k) for k in args.ntheta]
     default = solve_cylinder(n, Bi, delta, method="conic", resolution="default")
     linear = bool(default.grid.get("linear_response"))
-    mapping = conic.solve(n, Bi, delta, resolution=DEEP_CELLS).grid if linear else default.grid
+    mapping = reference_grid(n, Bi, delta, default)
     R, tols = mapping["R"], mapping["clarabel_tol"]
     print(f"n = {n:g}, Bi = {Bi:g}, delta = {delta:.6g}: default Fx = {default.Fx:.6g} "
           f"+- {default.Fx_error:.3g}, Fz = {default.Fz:.6g} +- {default.Fz_error:.3g} "
