@@ -2,8 +2,9 @@
 
 Usage::
 
-    python benchmarks/axial_symmetry.py [--n 2] [--bi 2896.3] [--R 1.1737]
-                                        [--grids 40x40,80x80,160x40,160x160]
+    python benchmarks/axial_symmetry.py [--points 2:2896.3:1.1737,1:1024:1.0865]
+                                        [--grids 40x40,80x40,80x80,160x40,160x160]
+                                        [--quadratures diagonal,quarter]
 
 For axial motion, U = (0, 1), the flow is axisymmetric, and so is the discrete minimiser:
 under the ``"quarter"`` rule the discrete J_h is convex and invariant under a rotation by
@@ -18,9 +19,12 @@ Per grid and quadrature rule it solves the nr x ntheta program three ways (the p
 tolerance 1e-9 without and with iterative refinement, and 1e-11 with it) and prints F_z
 less the exact (A8) drag, and the excess of J_h over the nr x 4 minimiser prolonged onto the
 grid (``vpswim.cylinder.nesting.excess``: positive, and the solve is not its grid's
-minimiser), beside Clarabel's duality gap and status. The default point is the window
-point n = 2, Bi = 2896, delta = 1.32e-4 of the error-bar sample, on its R. The result goes
-to results/benchmarks/axial_symmetry.json.
+minimiser), beside Clarabel's duality gap and status. The points (n:Bi:R) are the window
+point n = 2, Bi = 2896, delta = 1.32e-4 of the error-bar sample on its R, and the axial
+sheaths of the table at n = 1/2, 1 (Bi = 1024) and n = 2 (Bi = 45.25) on the table's R.
+Last, per grid, the largest excess and the largest |F_z - F_z of the minimiser| / |F_z|
+over the points without and with refinement: the evidence for
+``conic_program.REFINE_CELLS``. The result goes to results/benchmarks/axial_symmetry.json.
 """
 
 from __future__ import annotations
@@ -44,22 +48,19 @@ def axial_program(n: float, Bi: float, R: float, nr: int, ntheta: int, quadratur
                                        "quadrature": quadrature}, AXIAL)
 
 
-def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--n", type=float, default=2.0)
-    p.add_argument("--bi", type=float, default=2896.309375740099)
-    p.add_argument("--R", type=float, default=1.1737)
-    p.add_argument("--grids", default="40x40,80x80,160x40,160x160")
-    p.add_argument("--quadratures", default="diagonal,quarter")
-    args = p.parse_args(argv)
-    n, Bi, R = args.n, args.bi, args.R
-    grids = [tuple(int(k) for k in g.split("x")) for g in args.grids.split(",")]
+#: The points n:Bi:R (docstring).
+POINTS = "2:2896.309375740099:1.1737,0.5:1024:1.0297,1:1024:1.0865,2:45.254833995939:1.6572"
+
+
+def solve_point(n: float, Bi: float, R: float, grids: list[tuple[int, int]],
+                quadratures: list[str]) -> list[dict]:
+    """Every grid and rule at one point: F_z less (A8), the excess and the gap per variant."""
     exact = window_axial.leading_force(n, Bi, 0.0)
     print(f"n = {n:g}, Bi = {Bi:g}, R = {R:g}: exact F_z (A8) = {exact:.8g}")
     print(f"{'rule':>8} {'grid':>9} {'tol':>6} {'refine':>6} | {'Fz - exact':>11} "
           f"{'excess':>9} {'gap':>8} {'status':>12} {'it':>4} {'s':>6}")
     rows = []
-    for quadrature in args.quadratures.split(","):
+    for quadrature in quadratures:
         for nr, nt in grids:
             ring = axial_program(n, Bi, R, nr, 4, quadrature)
             minimum = solve_program(ring, n, Bi, AXIAL, 1e-11, refine=True)
@@ -67,7 +68,8 @@ def main(argv: list[str] | None = None) -> int:
             for tol, refine in VARIANTS:
                 res = solve_program(fine, n, Bi, AXIAL, tol, refine=refine)
                 excess = nesting.excess(fine, res.y, [(ring, minimum.y)], n, Bi, AXIAL)
-                row = {"quadrature": quadrature, "nr": nr, "ntheta": nt, "tol": tol,
+                row = {"n": n, "Bi": Bi, "R": R, "exact_Fz": exact,
+                       "quadrature": quadrature, "nr": nr, "ntheta": nt, "tol": tol,
                        "refine": refine, "Fz_error": float(res.F[1] - exact),
                        "Fz_error_axisymmetric": float(minimum.F[1] - exact),
                        "excess": excess, "gap": res.gap, "status": res.status,
@@ -78,7 +80,44 @@ def main(argv: list[str] | None = None) -> int:
                       f"{res.status:>12} {res.iterations:4d} {res.seconds:6.1f}", flush=True)
             print(f"{quadrature:>8} {nr:4d}x{4:<4d} {1e-11:6.0e} {'True':>6} | "
                   f"{float(minimum.F[1] - exact):11.4f} {'(minimum)':>9}", flush=True)
-    write_result(__file__, {"n": n, "Bi": Bi, "R": R, "exact_Fz": exact, "rows": rows})
+    return rows
+
+
+def summary(rows: list[dict]) -> list[dict]:
+    """Per rule and grid, at the plain tolerance without and with refinement: the largest
+    excess and the largest |F_z - F_z of the minimiser| / |F_z| over the points."""
+    out = []
+    keys = dict.fromkeys((r["quadrature"], r["nr"], r["ntheta"]) for r in rows)
+    print(f"\n{'rule':>8} {'grid':>9} {'cells':>6} | {'excess':>9} {'dFz/Fz':>9} | "
+          f"{'refined':>9} {'dFz/Fz':>9}")
+    for quadrature, nr, nt in keys:
+        line = {"quadrature": quadrature, "nr": nr, "ntheta": nt, "cells": nr * nt}
+        for refine in (False, True):
+            sel = [r for r in rows if (r["quadrature"], r["nr"], r["ntheta"], r["refine"],
+                                       r["tol"]) == (quadrature, nr, nt, refine, VARIANTS[0][0])]
+            tag = "refined" if refine else "plain"
+            line[f"excess_{tag}"] = max(r["excess"] for r in sel)
+            line[f"dFz_{tag}"] = max(abs(r["Fz_error"] - r["Fz_error_axisymmetric"])
+                                     / abs(r["exact_Fz"]) for r in sel)
+        out.append(line)
+        print(f"{quadrature:>8} {nr:4d}x{nt:<4d} {nr * nt:6d} | {line['excess_plain']:9.2e} "
+              f"{line['dFz_plain']:9.2e} | {line['excess_refined']:9.2e} "
+              f"{line['dFz_refined']:9.2e}")
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--points", default=POINTS, help="n:Bi:R, comma-separated")
+    p.add_argument("--grids", default="40x40,80x40,80x80,160x40,160x160")
+    p.add_argument("--quadratures", default="diagonal,quarter")
+    args = p.parse_args(argv)
+    points = [tuple(float(v) for v in pt.split(":")) for pt in args.points.split(",")]
+    grids = [tuple(int(k) for k in g.split("x")) for g in args.grids.split(",")]
+    rows = []
+    for n, Bi, R in points:
+        rows += solve_point(n, Bi, R, grids, args.quadratures.split(","))
+    write_result(__file__, {"points": points, "rows": rows, "summary": summary(rows)})
     return 0
 
 

@@ -86,6 +86,10 @@ STALL_ITERATIONS = 4
 #: moves after the gap stalls (benchmarks/tight_stall.py).
 TIGHT_STALL_GAP: dict[float, float] = {1.0: 1e-9}
 STALLED = "Stalled"
+#: Grids of more cells than the `default` preset's largest level (80 x 40, past the window's
+#: edge) are solved with iterative refinement: without it Clarabel's "Solved" leaves J_h
+#: above the grid's minimum by more the finer the grid (benchmarks/axial_symmetry.py).
+REFINE_CELLS = 80 * 40
 #: Statuses accepted as a solution (Clarabel's, and STALLED).
 SOLVED = ("Solved", "AlmostSolved", STALLED)
 
@@ -115,9 +119,10 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     given, a tighter one for the duality gap alone; ``refine`` overrides the rule below
     for the first attempt (benchmarks/window_tolerance.py compares the two).
 
-    Iterative refinement of the KKT solves is off (it cost ~40% of the time and
-    changed the forces by < 1e-7) unless a first attempt ends unsolved, or the program
-    is the quadratic one (n = 1) and ``gap_tol`` is asked for: on 20 window points of
+    Iterative refinement of the KKT solves is on for grids of more than REFINE_CELLS
+    cells. On coarser ones it is off (it cost ~40% of the time and changed the forces
+    by < 1e-7) unless a first attempt ends unsolved, or the program is the quadratic
+    one (n = 1) and ``gap_tol`` is asked for: on 20 window points of
     the default table (40^2, gap 1e-13) 13 of those solves stalled without it at a
     primal residual of ~1e-3 and fell back to ``tol``, while with it 17 reached the gap
     in 16-18 iterations, in 0.6 of the time of stall and fallback (Fx moved by up to
@@ -184,7 +189,9 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     # the plain tolerance, then ten times looser (the energy gap of the assembled
     # solution still certifies it; ``gap_tol`` records what the accepted solve asked for).
     tight = tol if gap_tol is None else min(tol, gap_tol)
-    first = (n == 1.0 and gap_tol is not None) if refine is None else refine
+    cells = (disc.r.size - 1) * (disc.theta.size - 1)
+    first = (cells > REFINE_CELLS or (n == 1.0 and gap_tol is not None)
+             if refine is None else refine)
     for refine, gap, feas in ((first, tight, tol), (True, tol, tol), (True, 10 * tol, 10 * tol)):
         settings = clarabel.DefaultSettings()
         settings.verbose = False
