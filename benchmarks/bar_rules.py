@@ -36,8 +36,11 @@ The rules other than ``no_floor`` were written after looking at the sample of
 they were not written on.
 
 It checks first that every rule reproduces the tabulated value of every point it counts
-(by 1e-9 of |F|), i.e. that the logged levels are the table's. The counts go to
-results/benchmarks/bar_rules.json.
+(by 1e-9 of |F|), i.e. that the logged levels are the table's. Where the default's flow is
+the axial sheath perturbed, the table's F_z is the levels' less their axial defect, with the
+defect's size added to the bar (``conic.axial_defect``); where the logged F_z levels do not
+give the tabulated F_z, the defect of their grids (:func:`defect`) is applied so, and the
+value must then match. The counts go to results/benchmarks/bar_rules.json.
 """
 
 from __future__ import annotations
@@ -51,7 +54,7 @@ from collections.abc import Callable
 import numpy as np
 from _output import write_result
 from _sample import REGIMES
-from error_bars import certified
+from error_bars import certified, level_errors
 
 from vpswim.cylinder import conic
 
@@ -97,6 +100,16 @@ RULES: dict[str, Rule] = {"no_floor": no_floor, "order_cap": order_cap, "current
                           "last_move_slow": last_move_slow}
 
 
+def defect(rec: dict) -> float:
+    """The axial defect of a record's default levels (``conic.axial_defect``): each level
+    grid's error in the axial drag (on the reference's R, which is the default's),
+    extrapolated as F_z is."""
+    ref = rec["reference"]
+    grids = {"R": ref["R"], "tol": ref["tol"], "levels": rec["default_levels"]["levels"]}
+    return conic.richardson(np.array(level_errors(rec["n"], rec["Bi"], rec["delta"],
+                                                  grids)))[0]
+
+
 def usable(rec: dict) -> bool:
     """A point with a certified reference and unrefuted default levels, outside the deep
     window."""
@@ -119,15 +132,22 @@ def main(argv: list[str] | None = None) -> int:
             records[rec["n"], rec["Bi"], rec["delta"]] = rec
     points = [rec for rec in records.values() if usable(rec)]
     rows: dict[str, dict[str, list]] = {}
+    applied = 0
     for rec in points:
         ref, F = rec["reference"], rec["default"]
         levels = np.array(rec["default_levels"]["levels"])
         size = math.hypot(ref["Fx"], ref["Fz"])
         base = {}
+        shift = 0.0
+        if abs(current(levels[:, 3])[0] - F["Fz"]) > 1e-9 * size:
+            shift = defect(rec)
+            applied += 1
         for rule_name, rule in RULES.items():
             holds, bars = True, []
             for k, c in enumerate(("Fx", "Fz")):
                 value, bar = rule(levels[:, 2 + k])
+                if c == "Fz":
+                    value, bar = value - shift, bar + abs(shift)
                 if abs(value - F[c]) > 1e-9 * size:
                     sys.exit(f"the logged levels of {rec['n'], rec['Bi'], rec['delta']} do not "
                              f"give the tabulated {c}: {value} against {F[c]}")
@@ -139,7 +159,8 @@ def main(argv: list[str] | None = None) -> int:
                 row = rows.setdefault(name, {}).setdefault(rule_name, [])
                 row.append((holds, ratio))
     print(f"{len(points)} usable points of {len(records)} logged "
-          f"(certified reference, unrefuted default levels, not deep) in {args.points}")
+          f"(certified reference, unrefuted default levels, not deep) in {args.points}; "
+          f"the axial defect applied at {applied}")
     print(f"{'regime':>10} " + " ".join(f"{r:>15}" for r in RULES))
     out = {}
     for name in (*REGIMES, "all"):
@@ -156,6 +177,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{name:>10} " + " ".join(f"{c:>15}" for c in cells))
     print("cells: points whose bars hold / points, and the median bar over no_floor's")
     write_result(__file__, {"points": len(points), "source": args.points,
+                            "axial_defect_applied": applied,
                             "rules": list(RULES), "regimes": out})
     return 0
 
