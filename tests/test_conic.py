@@ -16,6 +16,7 @@ from vpswim.asymptotics.cylinder import (
     window_coordinate,
 )
 from vpswim.cylinder import axial, conic, conic_program, window_axial
+from vpswim.cylinder.conic_program import solve_program
 
 
 def _solve(n: float, Bi: float, delta: float, resolution: str | int = "coarse"):
@@ -68,7 +69,6 @@ def test_restricted_program_matches_the_full_one(n, U, motion) -> None:
     """At delta = pi/2 (0) the program without w (psi) has the full program's optimum J*
     and forces (the symmetry argument of conic_discrete.restrict), with fewer unknowns."""
     from vpswim.cylinder.conic_discrete import build, restrict
-    from vpswim.cylinder.conic_program import solve_program
 
     Bi = 10.0
     r = conic.radii(16, 4.0, math.log1p(conic.wall_layer(n, Bi)) / conic.WALL_FRACTION)
@@ -89,7 +89,6 @@ def test_fore_aft_half_grid_is_the_full_grid(n) -> None:
     weights doubled) has exactly the symmetric full grid's optimum, forces and fields under
     the quarter rule, with half the unknowns."""
     from vpswim.cylinder.conic_discrete import build, restrict, unfold
-    from vpswim.cylinder.conic_program import solve_program
 
     Bi, U = 10.0, (1.0, 0.0)
     r = conic.radii(16, 4.0, math.log1p(conic.wall_layer(n, Bi)) / conic.WALL_FRACTION)
@@ -118,7 +117,6 @@ def test_diagonal_rule_and_its_mirror_image_give_the_same_forces(n, monkeypatch)
     discretisation error need not be fore-aft symmetric though the flow is
     (benchmarks/theta_bands.py)."""
     from vpswim.cylinder import conic_discrete
-    from vpswim.cylinder.conic_program import solve_program
 
     monkeypatch.setitem(conic_discrete.CORNERS, "mirror", ((0, 1), (1, 0)))
     Bi, delta = 10.0, 0.9
@@ -169,7 +167,6 @@ def test_plain_tolerance_suffices_where_sigma_is_large(n, Bi, delta, R) -> None:
     """Where Fx carries sigma = |Fx sin delta| / D >= SIGMA_TIGHT of the dissipation, the
     plain tolerance gives the Fx of a duality gap of WINDOW_GAP_TOL (24^2 on a fixed R),
     and solve() does not ask for the tight gap."""
-    from vpswim.cylinder.conic_program import solve_program
 
     U = (math.sin(delta), math.cos(delta))
     tol = conic.DEFAULT_TOL if n == 1.0 else conic.DEFAULT_TOL_POWER
@@ -290,6 +287,23 @@ def test_grid_convergence_order() -> None:
         f = [getattr(s, name) for s in sols]
         order = math.log2(abs(f[0] - f[1]) / abs(f[1] - f[2]))
         assert order >= 1.3, (name, f, order)
+
+
+@pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
+def test_azimuthal_order_on_a_smooth_flow(n: float) -> None:
+    """The scheme is second order in theta: on the power-law flow (Bi = 1e-9: the stress
+    is far above Bi everywhere within R, so there is no plug and the solution is smooth)
+    Fx converges at an observed order of 2 under azimuthal
+    refinement alone (16 radial cells, 8, 16, 32 azimuthal ones on R = 5; 1.99-2.02
+    measured). Near pi/2 at large Bi the observed azimuthal order is far lower on such
+    grids: that is the viscoplastic solution's, not the discretisation's (docs/validation.md
+    item 13)."""
+    U = (math.sin(1.2), math.cos(1.2))
+    Bi = 1e-9
+    f = [solve_program(conic.discretise(n, Bi, 5.0, {**conic._spec(16), "ntheta": m}, U),
+                       n, Bi, U, 1e-10, refine=True).F[0] for m in (8, 16, 32)]
+    order = math.log2(abs(f[0] - f[1]) / abs(f[1] - f[2]))
+    assert 1.8 <= order <= 2.2, (f, order)
 
 
 def test_plastic_transverse_limit() -> None:
@@ -476,7 +490,6 @@ def test_window_edge_band_refines_the_radial_grid() -> None:
     weakly yielded outer zone ends is not asserted: the interior-point iterate leaves
     gdot ~ tol in plugs, and that radius moves with the machine's floating point.)"""
     from vpswim.asymptotics.cylinder import window_coordinate
-    from vpswim.cylinder.conic_program import solve_program
 
     n, Bi, delta = 1.0, 724.0773439350247, 6.717628731734538e-4
     s = float(window_coordinate(delta, n, Bi))
