@@ -3,7 +3,8 @@
 Usage::
 
     python benchmarks/edge_convergence.py [--n 0.5] [--log2-bi 10] [--s 6]
-        [--grids 40x40,80x40,160x40,160x80] [--grow 1,2,4] [--jobs 2] [--config config.yaml]
+        [--grids 40x40,80x40,160x40,160x80] [--grow 1,2,4] [--cone rotated|power]
+        [--jobs 2] [--config config.yaml]
 
 For each (n, Bi) and each target window coordinate s = alpha_n Bi^(2/(n+1)) delta (2.10)
 the table delta of ``--config`` nearest s (in log) is taken, and ``conic.solve``
@@ -29,6 +30,13 @@ settled when both are below 0.3 %. A yielded zone that reaches R on the largest 
 reported as such: no grid on that R can be converged.
 Solves are appended to ``--solves`` (JSON lines) as they finish and not repeated, so a run
 resumes; the verdicts go to results/benchmarks/edge_convergence.json.
+
+``--cone power`` asks whether the formulation is to blame at n = 1/2 and 2: there
+``conic_program`` writes phi through two rotated second-order cones, and for any other n
+through Clarabel's power cone. The program is then solved at n (1 + POWER_SHIFT), whose phi
+differs from n's by about 1e-9 of itself, far below the excesses in question; the
+excesses are taken at n itself. Its solves go to their own log (``--solves`` with
+``.power`` before the suffix).
 """
 
 from __future__ import annotations
@@ -49,6 +57,8 @@ from vpswim.cylinder import conic, nesting
 #: The accuracy goal on |F| that a settled point's last two moves must meet.
 SETTLED = 3e-3
 FIELDS = ("n", "Bi", "delta", "grow", "nr", "ntheta")
+#: The relative shift of n that makes ``conic_program`` use the power cone (``--cone power``).
+POWER_SHIFT = 1e-9
 
 
 def grids(text: str) -> list[tuple[int, int]]:
@@ -58,15 +68,16 @@ def grids(text: str) -> list[tuple[int, int]]:
 def solve_sequence(task: tuple) -> list[dict]:
     """The grids of one radius in turn, each checked against the coarser ones (a worker's
     job): ``excess`` is (J_h - B) / B, B the least J_h of their prolongations."""
-    n, Bi, delta, R0, g, order = task
+    n, Bi, delta, R0, g, order, cone = task
+    n_program = n * (1.0 + POWER_SHIFT) if cone == "power" else n
     U = (math.sin(delta), math.cos(delta))
     R = 1.0 + g * (R0 - 1.0)
     records, solved = [], []
     for nr, ntheta in order:
         spec = {**conic.PRESETS["default"], "nr": nr, "ntheta": ntheta}
         t0 = time.process_time()
-        level = conic._run(n, Bi, U, R, spec, (conic.default_tol(n, delta),
-                                               conic.WINDOW_GAP_TOL, None))
+        level = conic._run(n_program, Bi, U, R, spec, (conic.default_tol(n, delta),
+                                                       conic.WINDOW_GAP_TOL, None))
         solved.append((level.disc, level.res.y))
         records.append({
             "n": n, "Bi": Bi, "delta": delta, "grow": g, "nr": nr, "ntheta": ntheta, "R": R,
@@ -113,8 +124,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--grow", type=floats, default=[1.0, 2.0, 4.0])
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--config", default="config.yaml")
+    p.add_argument("--cone", choices=("rotated", "power"), default="rotated")
     p.add_argument("--solves", default="results/benchmarks/edge_convergence.solves.jsonl")
     args = p.parse_args(argv)
+    if args.cone == "power":
+        stem, dot, suffix = args.solves.rpartition(".")
+        args.solves = f"{stem}.power{dot}{suffix}"
     deltas = np.array([d for d in table_grid(args.config)[3] if d > 0.0])
     log = PointLog(args.solves, FIELDS)
     points = []
@@ -124,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
                 delta = snap(deltas, s / float(window_coordinate(1.0, n, Bi)))
                 sol = conic.solve(n, Bi, delta)
                 points.append((n, Bi, delta, float(sol.grid["R"]), sol))
-    tasks = [(n, Bi, delta, R0, g, args.grids) for n, Bi, delta, R0, _ in points
+    tasks = [(n, Bi, delta, R0, g, args.grids, args.cone) for n, Bi, delta, R0, _ in points
              for g in args.grow
              if any("excess" not in (log.get((n, Bi, delta, g, *grid)) or {})
                     for grid in args.grids)]
@@ -156,7 +171,8 @@ def main(argv: list[str] | None = None) -> int:
         out.append({"n": n, "Bi": Bi, "delta": delta, "s": s, "R0": R0, "default_Fx": sol.Fx,
                     "default_Fz": sol.Fz, "default_Fx_error": sol.Fx_error,
                     "default_Fz_error": sol.Fz_error, **v, "solves": solves})
-    write_result(__file__, {"grids": args.grids, "grow": args.grow, "settled_below": SETTLED,
+    write_result(__file__, {"grids": args.grids, "grow": args.grow, "cone": args.cone,
+                            "settled_below": SETTLED,
                             "points": out})
     return 0
 
