@@ -537,11 +537,14 @@ def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> 
     from vpswim.cylinder import linear_window
 
     Bi = 16.0
-    d_c = linear_window.overlap_angle(n, Bi)
     L = axial.transverse_linear_response(n, Bi)
-    deep = [conic.solve(n, Bi, d_c / k) for k in (4.0, 40.0)]
+    deep = [conic.solve(n, Bi, linear_window.overlap_angle(n, Bi) / k) for k in (4.0, 40.0)]
     assert all(s.converged and s.grid["linear_response"] for s in deep)
-    assert deep[0].Fx == pytest.approx(L * d_c / 4.0, rel=1e-12)
+    # the row's overlap: the candidate angle where it was accepted, else delta_c
+    d_c = deep[0].grid["delta_overlap"]
+    assert d_c in (linear_window.overlap_angle(n, Bi),
+                   linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE))
+    assert deep[0].Fx == pytest.approx(L * deep[0].delta, rel=1e-12)
     assert deep[0].Fz > axial.axial_solution(n, Bi).Fz  # the tilt lowers |Fz|
     assert abs(deep[0].grid["overlap_Fx"] / (L * d_c) - 1.0) < 0.02
     second_order = linear_window.axial_force(n, Bi, d_c)[0]
@@ -552,8 +555,8 @@ def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> 
     remainder = [(s.Fz_error - linear_window.axial_force(n, Bi, s.delta)[1]) / abs(s.Fz)
                  for s in deep]
     assert remainder[1] / remainder[0] == pytest.approx(0.01, rel=1e-6)
-    assert deep[0].D == pytest.approx(-(deep[0].Fx * math.sin(d_c / 4) + deep[0].Fz
-                                        * math.cos(d_c / 4)), rel=1e-14)
+    assert deep[0].D == pytest.approx(-(deep[0].Fx * math.sin(deep[0].delta) + deep[0].Fz
+                                        * math.cos(deep[0].delta)), rel=1e-14)
 
 
 def test_a_refuted_level_is_re_solved_and_then_not_certified(monkeypatch) -> None:
@@ -578,13 +581,14 @@ def test_a_refuted_level_is_re_solved_and_then_not_certified(monkeypatch) -> Non
     assert bad.grid["solves"] > sol.grid["solves"]
 
 
-@pytest.mark.parametrize(("n", "Bi", "delta"), [(1.0, 4096.0, 5.09e-6), (2.0, 724.0, 2.98e-4)])
+@pytest.mark.parametrize(("n", "Bi", "delta"), [(1.0, 4096.0, 1.15e-5), (2.0, 2048.0, 2.98e-4)])
 def test_window_fz_carries_the_axial_defect(n: float, Bi: float, delta: float) -> None:
-    """In the window (s ~ 0.2) the yielded zone is the axial sheath, and the levels' F_z err
-    by their grids' error in the axial drag, a staircase in where the nodes fall against the
-    yield surface r_p of (A8) that Richardson cannot see. With the axial defect taken out,
-    F_z is within its bar of the second-order value (window_axial.axial_force, off by
-    O(s^2) of its delta^2 term) and ten times closer to it than without (measured: 40-60)."""
+    """In the window above the overlap (s ~ 0.4) the yielded zone is the axial sheath, and
+    the levels' F_z err by their grids' error in the axial drag, a staircase in where the
+    nodes fall against the yield surface r_p of (A8) that Richardson cannot see. With the
+    axial defect taken out, F_z is within its bar of the second-order value
+    (window_axial.axial_force, off by O(s^2) of its delta^2 term) and four times closer to
+    it than without (measured: 19 and 11)."""
     sol = conic.solve(n, Bi, delta)
     assert sol.converged, sol.reason
     defect = sol.grid["Fz_axial_defect"]
@@ -593,7 +597,7 @@ def test_window_fz_carries_the_axial_defect(n: float, Bi: float, delta: float) -
     s = float(window_coordinate(delta, n, Bi))
     off = abs(sol.Fz - second_order)
     assert off <= sol.Fz_error + s**2 * abs(term)
-    assert off <= 0.1 * abs(sol.Fz + defect - second_order)
+    assert off <= 0.25 * abs(sol.Fz + defect - second_order)
 
 
 def test_a_transverse_yielded_zone_is_not_the_sheath() -> None:

@@ -289,8 +289,8 @@ def settings(resolution: str | int) -> dict:
                     MIN_TOL],
             "gap_tol": GAP_TOL, "fore_aft_quadrature": FORE_AFT_QUADRATURE,
             "richardson_order": list(ORDER_RANGE),
-            "linear_window": [linear_window.S_OVERLAP, linear_window.DELTA_OVERLAP,
-                              linear_window.DEGREE]}
+            "linear_window": [linear_window.S_OVERLAP, linear_window.S_CANDIDATE,
+                              linear_window.DELTA_OVERLAP, linear_window.DEGREE]}
 
 
 def _outer_radius(r_y: np.ndarray) -> float:
@@ -321,6 +321,9 @@ def solve(
     refine: bool | None = None,
 ) -> CylinderSolution:
     """Flow and drag at (n, Bi, delta) for 0 <= delta <= pi/2 (App. A.1).
+
+    For a preset, below the row's overlap angle (:func:`_overlap`) this is the linear
+    response of :mod:`linear_window` (App. A.2); otherwise the full program.
 
     Parameters
     ----------
@@ -356,8 +359,17 @@ def solve(
         a refuted solve is re-solved as one above GAP_TOL is); it does not certify the
         discretisation error (``Fx_error``, ``Fz_error`` estimate that).
     """
-    if isinstance(resolution, str) and 0.0 <= delta < linear_window.overlap_angle(n, Bi):
-        return linear_window.solve(n, Bi, delta, _overlap(n, Bi, resolution, tol, refine))
+    candidate = linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE)
+    if isinstance(resolution, str) and 0.0 <= delta < candidate:
+        overlap = _overlap(n, Bi, resolution, tol, refine)
+        if delta < overlap.delta:
+            return linear_window.solve(n, Bi, delta, overlap)
+    return _full(n, Bi, delta, resolution, tol, warm_start, refine)
+
+
+def _full(n: float, Bi: float, delta: float, resolution: str | int, tol: float | None,
+          warm_start: CylinderSolution | None, refine: bool | None) -> CylinderSolution:
+    """The full program of :func:`solve` (its parameters), whatever the angle."""
     t0 = time.perf_counter()
     tol = default_tol(n, delta) if tol is None else float(tol)
     spec = _spec(resolution)
@@ -397,8 +409,7 @@ def solve(
     if (sol.energy_gap > GAP_TOL or refuted > 0.0) and tol > MIN_TOL:
         log.info("conic: energy gap %.1e, refutation %.1e at tol %.0e, re-solving tighter "
                  "with refinement", sol.energy_gap, refuted, tol)
-        again = solve(n, Bi, delta, resolution=resolution, tol=tol / 10.0, warm_start=warm_start,
-                      refine=True)
+        again = _full(n, Bi, delta, resolution, tol / 10.0, warm_start, True)
         again.iterations += sol.iterations
         again.grid["solves"] += sol.grid["solves"]
         sol = again
@@ -409,9 +420,15 @@ def solve(
 @functools.lru_cache(maxsize=4)
 def _overlap(n: float, Bi: float, resolution: str, tol: float | None,
              refine: bool | None) -> CylinderSolution:
-    """The full solve at the overlap angle of :mod:`linear_window`, once per row of a table."""
-    return solve(n, Bi, linear_window.overlap_angle(n, Bi), resolution=resolution, tol=tol,
-                 refine=refine)
+    """The row's overlap solve for :mod:`linear_window`, once per row of a table: the full
+    solve at the candidate angle where :func:`linear_window.accepts` it, else at
+    ``linear_window.overlap_angle``."""
+    candidate = _full(n, Bi, linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE),
+                      resolution, tol, None, refine)
+    fallback = linear_window.overlap_angle(n, Bi)
+    if linear_window.accepts(n, Bi, candidate) or fallback == candidate.delta:
+        return candidate
+    return _full(n, Bi, fallback, resolution, tol, None, refine)
 
 
 def richardson(f: np.ndarray) -> tuple[float, float, float]:

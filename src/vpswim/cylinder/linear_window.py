@@ -11,7 +11,7 @@ in-plane flow is the linear response of the exact axial flow (A7)-(A8)
 
 the second from the homogeneity of (A6) (:mod:`vpswim.cylinder.window_axial`,
 a = d ln|L| / d ln Bi). The remainders are measured, not assumed: one full solve at
-the overlap angle delta_c (:func:`overlap_angle`) gives the relative departures
+the overlap angle delta_c gives the relative departures
 e_x = |Fx(delta_c) / (delta_c L) - 1| and e_z = |Fz(delta_c) / Fz_2(delta_c) - 1|
 (Fz_2 the second-order value), each plus the full solve's own error estimate, and
 below delta_c the error bars are e |F| (delta / delta_c)^2, plus the Ritz error of L and
@@ -20,7 +20,11 @@ would be O(delta^4) where the expansion holds; but at n = 2 and small Bi the con
 full solve's delta^2 term departs from the second-order one by 12 % at s = 0.006
 (``benchmarks/error_bars.py``, deep window), so the bar allows a delta^2 departure.
 ``benchmarks/linear_window.py`` checks both bars against full solves they were not
-fitted on.
+fitted on. delta_c is chosen per (n, Bi) from the solution: the candidate angle at
+s = S_CANDIDATE, where the full solve there cannot tell the linear response from its own
+value (:func:`accepts`: at large Bi its F_x is off by up to 2 % while delta L is within
+0.4 % of a finer reference), else the angle at s = S_OVERLAP (at Bi ~ 1 the response has
+departed by 5 % at s = 0.26); :func:`overlap_angle` gives both.
 """
 
 from __future__ import annotations
@@ -45,6 +49,10 @@ from vpswim.cylinder.yield_surface import THETA_TABLE
 #: The overlap's window coordinate: the full solve is accurate there (sigma ~ s^2 / 4 is
 #: not tiny) and the linear response is within ~1 % (benchmarks/linear_window.py).
 S_OVERLAP = 0.1
+#: The candidate overlap's window coordinate: a row's full solve there is its overlap
+#: where the solve cannot tell the linear response from its own value (:func:`accepts`),
+#: else the one at S_OVERLAP is (benchmarks/overlap_rule.py).
+S_CANDIDATE = 0.3
 #: The largest overlap angle: below it the geometric O(delta^2) terms (sin delta vs
 #: delta) stay below 1e-4 where S_OVERLAP / (alpha_n Bi^(2/(n+1))) is larger (small Bi).
 DELTA_OVERLAP = 0.02
@@ -52,10 +60,28 @@ DELTA_OVERLAP = 0.02
 DEGREE = 32
 
 
-def overlap_angle(n: float, Bi: float) -> float:
-    """delta_c = min(S_OVERLAP / (alpha_n Bi^(2/(n+1))), DELTA_OVERLAP): the linear
+def overlap_angle(n: float, Bi: float, s: float = S_OVERLAP) -> float:
+    """min(s / (alpha_n Bi^(2/(n+1))), DELTA_OVERLAP): at ``s`` = S_OVERLAP the overlap
+    angle delta_c, at S_CANDIDATE the candidate one (:func:`accepts`). The linear
     response serves 0 <= delta < delta_c, the full solve at delta_c measures its error."""
-    return min(S_OVERLAP / float(window_coordinate(1.0, n, Bi)), DELTA_OVERLAP)
+    return min(s / float(window_coordinate(1.0, n, Bi)), DELTA_OVERLAP)
+
+
+def departures(n: float, Bi: float, sol: CylinderSolution) -> tuple[float, float]:
+    """|Fx / (delta L) - 1| and |Fz / Fz_2 - 1| of a full solve (Fz_2 the second-order
+    value): the linear response's departures, as that solve sees them."""
+    L = _response(n, Bi)[0].L
+    return (abs(sol.Fx / (sol.delta * L) - 1.0),
+            abs(sol.Fz / axial_force(n, Bi, sol.delta)[0] - 1.0))
+
+
+def accepts(n: float, Bi: float, sol: CylinderSolution) -> bool:
+    """Whether a converged full solve at the candidate angle may be the overlap: both of its
+    :func:`departures` lie within its own relative error estimates, so it cannot tell the
+    linear response from its own value there."""
+    d_x, d_z = departures(n, Bi, sol)
+    return bool(sol.converged and d_x <= _relative(sol.Fx_error, sol.Fx)
+                and d_z <= _relative(sol.Fz_error, sol.Fz))
 
 
 @cache
@@ -100,9 +126,9 @@ def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> Cylin
     L, f, df, r_p = response.L, response.f, response.df, response.r_p
     axial = axial_solution(n, Bi)
     d_c = overlap.delta
-    e_x = abs(overlap.Fx / (d_c * L) - 1.0) + _relative(overlap.Fx_error, overlap.Fx)
-    e_z = (abs(overlap.Fz / axial_force(n, Bi, d_c)[0] - 1.0)
-           + _relative(overlap.Fz_error, overlap.Fz))
+    d_x, d_z = departures(n, Bi, overlap)
+    e_x = d_x + _relative(overlap.Fx_error, overlap.Fx)
+    e_z = d_z + _relative(overlap.Fz_error, overlap.Fz)
     q = (delta / d_c) ** 2
     Fx = delta * L
     Fz, Fz_ritz = axial_force(n, Bi, delta)

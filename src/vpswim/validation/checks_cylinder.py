@@ -9,7 +9,7 @@ import numpy as np
 from vpswim.asymptotics.cylinder import A_FZ, BETA_WINDOW, FX_PLASTIC, alpha_n, window_coordinate
 from vpswim.asymptotics.swimmer import burrowing_threshold
 from vpswim.cylinder.axial import plug_radius, transverse_linear_response
-from vpswim.cylinder.linear_window import overlap_angle
+from vpswim.cylinder.linear_window import S_CANDIDATE, overlap_angle
 from vpswim.validation.check import (
     BI_PLASTIC,
     Check,
@@ -179,15 +179,16 @@ def window_slope(inp: Inputs) -> list[Check]:
 
 
 def _overlap_points(inp: Inputs, n: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The three largest Bi >= BI_PLASTIC with a tabulated delta in [delta_c, 2.5 delta_c]
-    (delta_c of :func:`vpswim.cylinder.linear_window.overlap_angle`): Bi, Fx/delta there
-    (the smallest such delta) and delta."""
+    """The three largest Bi >= BI_PLASTIC with a tabulated delta in [delta_a, 2.5 delta_a]
+    (delta_a the candidate overlap angle of :func:`vpswim.cylinder.linear_window.overlap_angle`,
+    at or above every row's delta_c, so the table holds a full solve there): Bi, Fx/delta
+    there (the smallest such delta) and delta."""
     ds = inp.need_table()
     i = inp.n_index(n)
     delta = np.asarray(ds["delta"].values, float)
     found = []
     for j, b in enumerate(ds["Bi"].values):
-        d_c = overlap_angle(n, float(b))
+        d_c = overlap_angle(n, float(b), S_CANDIDATE)
         k = np.nonzero((delta >= d_c) & (delta <= 2.5 * d_c))[0]
         if b >= BI_PLASTIC and k.size:
             found.append((float(b), float(ds["Fx"].values[i, j, k[0]]) / delta[k[0]],
