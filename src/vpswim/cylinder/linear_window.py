@@ -22,9 +22,10 @@ full solve's delta^2 term departs from the second-order one by 12 % at s = 0.006
 ``benchmarks/linear_window.py`` checks both bars against full solves they were not
 fitted on. delta_c is chosen per (n, Bi) from the solution: the candidate angle at
 s = S_CANDIDATE, where the full solve there cannot tell the linear response from its own
-value (:func:`accepts`: at large Bi its F_x is off by up to 2 % while delta L is within
-0.4 % of a finer reference), else the angle at s = S_OVERLAP (at Bi ~ 1 the response has
-departed by 5 % at s = 0.26); :func:`overlap_angle` gives both.
+value (:func:`accepts`; between the two angles the full solve's F_x is off by 1-3 % at
+n = 2 and at large Bi, where delta L is closer to finer references:
+``benchmarks/overlap_rule.py``), else the angle at s = S_OVERLAP (at Bi ~ 1 the response
+has departed by 5 % at s = 0.26); :func:`overlap_angle` gives both.
 """
 
 from __future__ import annotations
