@@ -530,9 +530,10 @@ def test_window_edge_band_leaves_shear_thinning_grids_alone() -> None:
 @pytest.mark.parametrize("n", [0.5, 1.0, 2.0])
 def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> None:
     """Below the overlap angle delta_c the preset returns Fx = delta L(n, Bi) (App. A.2) and
-    Fz to second order in delta (vpswim.cylinder.window_axial); the full solve at delta_c
-    agrees with delta_c L to the default preset's accuracy (~1 % in the deep window) plus the
-    O(s^2) departure at s = S_OVERLAP, and with the second-order Fz within its own bar; the
+    Fz to second order in delta (vpswim.cylinder.window_axial); the row's overlap solve (at
+    s = S_CANDIDATE where accepted, else S_OVERLAP) agrees with delta_c L to the default
+    preset's accuracy (~1 % in the deep window) plus the O(s^2) departure there, and with
+    the second-order Fz within its own bar; the
     error bars shrink as (delta / delta_c)^2 (beside the Ritz error of the delta^2 term)."""
     from vpswim.cylinder import linear_window
 
@@ -557,6 +558,53 @@ def test_deep_window_is_the_linear_response_checked_in_the_overlap(n: float) -> 
     assert remainder[1] / remainder[0] == pytest.approx(0.01, rel=1e-6)
     assert deep[0].D == pytest.approx(-(deep[0].Fx * math.sin(deep[0].delta) + deep[0].Fz
                                         * math.cos(deep[0].delta)), rel=1e-14)
+
+
+def test_the_candidate_overlap_is_accepted_only_within_its_own_bars() -> None:
+    """``linear_window.accepts`` takes the candidate full solve as the overlap only where
+    both departures from the linear response lie within its own relative error estimates:
+    a solve (bars of 1 %) moved onto delta L and Fz_2 is accepted, one moved twice its F_x
+    bar off delta L is not, nor is an unconverged one or one without an error estimate
+    (the ``coarse`` preset's)."""
+    import dataclasses
+
+    from vpswim.cylinder import linear_window
+
+    n, Bi = 1.0, 16.0
+    delta_a = linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE)
+    sol = conic.solve(n, Bi, delta_a, resolution="coarse")
+    assert sol.converged and math.isnan(sol.Fx_error)
+    assert not linear_window.accepts(n, Bi, sol)
+    Fx, Fz = delta_a * axial.transverse_linear_response(n, Bi), linear_window.axial_force(
+        n, Bi, delta_a)[0]
+    on = dataclasses.replace(sol, Fx=Fx, Fz=Fz, Fx_error=0.01 * abs(Fx),
+                             Fz_error=0.01 * abs(Fz))
+    assert linear_window.departures(n, Bi, on) == pytest.approx((0.0, 0.0), abs=1e-12)
+    assert linear_window.accepts(n, Bi, on)
+    off = dataclasses.replace(on, Fx=1.02 * Fx)
+    assert not linear_window.accepts(n, Bi, off)
+    assert not linear_window.accepts(n, Bi, dataclasses.replace(on, converged=False))
+
+
+def test_the_row_overlap_follows_the_verdict_on_the_candidate(monkeypatch) -> None:
+    """Between delta_c (s = S_OVERLAP) and the candidate delta_a (s = S_CANDIDATE) the
+    preset returns the linear response on the candidate overlap where ``accepts`` takes it,
+    and the full program where it does not; below delta_c the linear response rests on
+    the accepted overlap, else on the full solve at delta_c."""
+    from vpswim.cylinder import linear_window
+
+    n, Bi = 1.0, 16.0
+    d_c = linear_window.overlap_angle(n, Bi)
+    d_a = linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE)
+    assert d_c < d_a
+    for verdict, overlap in ((True, d_a), (False, d_c)):
+        conic._overlap.cache_clear()
+        monkeypatch.setattr(linear_window, "accepts", lambda *args, v=verdict: v)
+        between = conic.solve(n, Bi, math.sqrt(d_c * d_a))
+        assert bool(between.grid.get("linear_response")) is verdict
+        below = conic.solve(n, Bi, 0.5 * d_c)
+        assert below.grid["linear_response"] and below.grid["delta_overlap"] == overlap
+    conic._overlap.cache_clear()
 
 
 def test_a_refuted_level_is_re_solved_and_then_not_certified(monkeypatch) -> None:
