@@ -1,27 +1,31 @@
-"""Would a larger overlap angle, kept only where its own departure allows, beat the full solve?
+"""Does the row's overlap rule beat the full solve between the two overlap angles?
 
 Usage::
 
-    python benchmarks/overlap_rule.py [--points results/benchmarks/error_bars.points.jsonl]
-                                      [--s-candidate 0.3]
+    python benchmarks/overlap_rule.py [--points results/benchmarks/error_bars.points.jsonl ...]
+                                      [--moved OLD.nc NEW.nc] [--threshold 0.01] [--jobs 2]
+                                      [--log results/benchmarks/overlap_rule.points.jsonl]
 
-Below the overlap angle delta_c = ``linear_window.overlap_angle`` (s = S_OVERLAP = 0.1) the
-table holds F_x = delta L(n, Bi) (App. A.2); above it, the full solve, whose F_x just above
-delta_c is off by up to 1.7 % at large Bi while delta L is within 0.4 % of the certified
-references (docs/validation.md, "Known limits"). A larger S_OVERLAP alone fails at Bi = 1,
-where the linear response departs by 5 % at delta = 0.02. The candidate rule measured here
-takes the departure from the solution: per (n, Bi) the full ``default`` solve at the
-candidate angle delta_a (``--s-candidate`` in place of S_OVERLAP, capped at
-``DELTA_OVERLAP`` as delta_c is) is the overlap, and delta_a replaces delta_c only where
-both of its departures from the linear response, |F_x / (delta_a L) - 1| and
-|F_z / F_z,2 - 1|, lie within that solve's own relative error estimates. So the linear
-response is taken only where the full solve cannot tell it from its own value.
+Below the overlap angle the table holds F_x = delta L(n, Bi) (App. A.2, :mod:`vpswim.cylinder.
+linear_window`). The overlap is chosen per (n, Bi) from the solution: the full ``default``
+solve at the candidate angle delta_a (s = ``S_CANDIDATE``, capped at ``DELTA_OVERLAP``) is
+the overlap where ``linear_window.accepts`` it (both departures from the linear response,
+|F_x / (delta_a L) - 1| and |F_z / F_z,2 - 1|, lie within that solve's own relative error
+estimates), else the one at delta_c (s = ``S_OVERLAP``). So in delta_c <= delta < delta_a
+a row holds either the linear response or the full program. This benchmark measures
+whether that choice is right: at every point there it solves both, the full program
+(``conic._full``) and the rule's value (``conic.solve``), and compares their F_x with a
+reference two refinements finer (``error_bars.reference`` on the full solve's grid).
 
-For every logged point of an ``error_bars.py`` log in delta_c <= delta < delta_a whose
-reference is certified, it prints the table's full-solve F_x and the rule's value
-(``linear_window.solve`` on the candidate overlap, where the rule accepts it) against the
-reference: the error per F_x, the bar and whether the bar holds, and whether the 1 % goal is
-met. Nothing in the solver changes; the rows go to results/benchmarks/overlap_rule.json.
+The points are the certified references of ``--points`` (``error_bars.py`` logs: a held-out
+sample) in that band, and with ``--moved OLD NEW`` the points of the band where F_x differs
+between two tables by more than ``--threshold`` of itself (a table built with the rule
+against one built without it, so the points the rule moved); their references are solved
+(1-3 CPU-minutes each) and appended to ``--log``, so an interrupted run resumes.
+
+It prints per point the error of each value per F_x, its bar and whether the bar holds, and
+whether the 1 % goal of the window is met; then the totals. The rows go to
+results/benchmarks/overlap_rule.json.
 """
 
 from __future__ import annotations
@@ -29,80 +33,114 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import multiprocessing
 from functools import cache
+from pathlib import Path
 
+import numpy as np
+import xarray as xr
 from _output import write_result
-from error_bars import certified
+from error_bars import certified, reference
 
 from vpswim.asymptotics.cylinder import window_coordinate
 from vpswim.cylinder import conic, linear_window
-from vpswim.cylinder.axial import transverse_linear_response
+
+#: The window's accuracy goal for F_x, of itself.
+GOAL = 1e-2
+
+
+def in_band(n: float, Bi: float, delta: float) -> bool:
+    """delta_c <= delta < delta_a: where the rule picks between the two values."""
+    return (linear_window.overlap_angle(n, Bi) <= delta
+            < linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE))
+
+
+def moved(old: str, new: str, threshold: float) -> list[tuple[float, float, float]]:
+    """The band's points whose F_x differs between two tables by more than ``threshold``."""
+    with xr.open_dataset(old) as a, xr.open_dataset(new) as b:
+        change = np.abs(b["Fx"].values / a["Fx"].values - 1.0)
+        ns, bis, deltas = (a[k].values for k in ("n", "Bi", "delta"))
+    return [(float(ns[i]), float(bis[j]), float(deltas[k]))
+            for i, j, k in zip(*np.nonzero(change > threshold), strict=True)
+            if in_band(float(ns[i]), float(bis[j]), float(deltas[k]))]
 
 
 @cache
-def candidate(n: float, Bi: float, s: float) -> tuple[float, object, bool]:
-    """(delta_a, the full solve there, whether the rule accepts it as the overlap)."""
-    delta_a = min(s / float(window_coordinate(1.0, n, Bi)), linear_window.DELTA_OVERLAP)
-    sol = conic.solve(n, Bi, delta_a)
-    L = transverse_linear_response(n, Bi)
-    d_x = abs(sol.Fx / (delta_a * L) - 1.0)
-    d_z = abs(sol.Fz / linear_window.axial_force(n, Bi, delta_a)[0] - 1.0)
-    accept = (sol.converged and d_x <= abs(sol.Fx_error / sol.Fx)
-              and d_z <= abs(sol.Fz_error / sol.Fz))
-    print(f"# n = {n:g}, Bi = {Bi:g}: delta_a = {delta_a:.3g}, departures {d_x:.2e} (bar "
-          f"{abs(sol.Fx_error / sol.Fx):.2e}), {d_z:.2e} (bar {abs(sol.Fz_error / sol.Fz):.2e})"
-          f": {'accepted' if accept else 'not accepted'}", flush=True)
-    return delta_a, sol, accept
+def values(n: float, Bi: float, delta: float) -> tuple:
+    """(the full program, the rule's value) at one point."""
+    return conic._full(n, Bi, delta, "default", None, None, None), conic.solve(n, Bi, delta)
+
+
+def solve_reference(point: tuple[float, float, float]) -> dict:
+    n, Bi, delta = point
+    full, _ = values(n, Bi, delta)
+    return {"n": n, "Bi": Bi, "delta": delta, "reference": reference(n, Bi, delta, full.grid,
+                                                                     160)}
+
+
+def read(paths: list[str]) -> dict:
+    records = {}
+    for path in paths:
+        if Path(path).exists():
+            with open(path) as fh:
+                for line in fh:
+                    rec = json.loads(line)
+                    records[rec["n"], rec["Bi"], rec["delta"]] = rec
+    return records
 
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--points", default="results/benchmarks/error_bars.points.jsonl")
-    p.add_argument("--s-candidate", type=float, default=0.3)
+    p.add_argument("--points", nargs="*", default=[])
+    p.add_argument("--moved", nargs=2, metavar=("OLD", "NEW"))
+    p.add_argument("--threshold", type=float, default=0.01)
+    p.add_argument("--log", default="results/benchmarks/overlap_rule.points.jsonl")
+    p.add_argument("--jobs", type=int, default=1)
     args = p.parse_args(argv)
-    records = {}
-    with open(args.points) as fh:
-        for line in fh:
-            rec = json.loads(line)
-            records[rec["n"], rec["Bi"], rec["delta"]] = rec
+    records = {key: rec for key, rec in read(args.points).items()
+               if rec.get("reference") and rec.get("regime") != "deep" and in_band(*key)}
+    if args.moved:
+        points, logged = moved(*args.moved, args.threshold), read([args.log])
+        todo = [pt for pt in points if pt not in logged]
+        print(f"# {len(todo)} moved points to solve references for", flush=True)
+        Path(args.log).parent.mkdir(parents=True, exist_ok=True)
+        with multiprocessing.Pool(args.jobs) as pool, open(args.log, "a") as fh:
+            for rec in pool.imap_unordered(solve_reference, todo):
+                fh.write(json.dumps(rec) + "\n")
+                fh.flush()
+        records.update({key: rec for key, rec in read([args.log]).items() if key in points})
     rows = []
-    print(f"{'n':>4} {'Bi':>8} {'delta':>9} {'s':>5} | {'table err':>9} {'bar':>8} | "
+    print(f"{'n':>4} {'Bi':>8} {'delta':>9} {'s':>5} | {'full err':>9} {'bar':>8} | "
           f"{'rule err':>9} {'bar':>8} {'route':>8}")
     for (n, Bi, delta), rec in sorted(records.items()):
-        ref = rec.get("reference")
-        if ref is None or not certified(ref) or rec["regime"] == "deep":
+        ref = rec["reference"]
+        if not certified(ref):
             continue
-        if not linear_window.overlap_angle(n, Bi) <= delta:
-            continue
-        delta_a, overlap, accept = candidate(n, Bi, args.s_candidate)
-        if delta >= delta_a:
-            continue
-        table = rec["default"]
-        rule = (linear_window.solve(n, Bi, delta, overlap) if accept
-                else conic.solve(n, Bi, delta))
+        full, rule = values(n, Bi, delta)
+        linear = bool(rule.grid.get("linear_response"))
         row = {"n": n, "Bi": Bi, "delta": delta, "s": float(window_coordinate(delta, n, Bi)),
-               "reference_Fx": ref["Fx"], "accepted": bool(accept)}
-        for name, Fx, bar in (("table", table["Fx"], table["Fx_error"]),
-                              ("rule", rule.Fx, rule.Fx_error)):
-            err = abs(Fx - ref["Fx"])
-            row[name] = {"Fx": Fx, "bar": bar, "error": err / abs(ref["Fx"]),
-                         "holds": bool(err <= bar), "goal": bool(err <= 1e-2 * abs(ref["Fx"]))}
+               "reference_Fx": ref["Fx"], "reference_est": ref["Fx_est"], "linear": linear}
+        for name, sol in (("full", full), ("rule", rule)):
+            err = abs(sol.Fx - ref["Fx"])
+            row[name] = {"Fx": sol.Fx, "bar": sol.Fx_error, "error": err / abs(ref["Fx"]),
+                         "holds": bool(err <= sol.Fx_error),
+                         "goal": bool(err <= GOAL * abs(ref["Fx"]))}
         rows.append(row)
-        t, r = row["table"], row["rule"]
-        print(f"{n:4g} {Bi:8.4g} {delta:9.3g} {row['s']:5.2f} | {t['error']:9.2e} "
-              f"{t['bar'] / abs(ref['Fx']):8.1e}{' ' if t['holds'] else '!'} | {r['error']:9.2e} "
+        f, r = row["full"], row["rule"]
+        print(f"{n:4g} {Bi:8.4g} {delta:9.3g} {row['s']:5.2f} | {f['error']:9.2e} "
+              f"{f['bar'] / abs(ref['Fx']):8.1e}{' ' if f['holds'] else '!'} | {r['error']:9.2e} "
               f"{r['bar'] / abs(ref['Fx']):8.1e}{' ' if r['holds'] else '!'} "
-              f"{'linear' if accept else 'full':>8}", flush=True)
+              f"{'linear' if linear else 'full':>8}", flush=True)
     summary = {name: {"holds": sum(r[name]["holds"] for r in rows),
                       "goal": sum(r[name]["goal"] for r in rows),
                       "max_error": max((r[name]["error"] for r in rows), default=math.nan)}
-               for name in ("table", "rule")}
-    print(f"# {len(rows)} points: table bars hold at {summary['table']['holds']}, goal met at "
-          f"{summary['table']['goal']} (largest error {summary['table']['max_error']:.2e}); "
+               for name in ("full", "rule")}
+    print(f"# {len(rows)} points: full solve bars hold at {summary['full']['holds']}, goal met "
+          f"at {summary['full']['goal']} (largest error {summary['full']['max_error']:.2e}); "
           f"rule bars hold at {summary['rule']['holds']}, goal met at "
           f"{summary['rule']['goal']} (largest error {summary['rule']['max_error']:.2e})")
-    write_result(__file__, {"points": args.points, "s_candidate": args.s_candidate,
-                            "summary": summary, "rows": rows})
+    write_result(__file__, {"points": args.points, "moved": args.moved,
+                            "threshold": args.threshold, "summary": summary, "rows": rows})
     return 0
 
 
