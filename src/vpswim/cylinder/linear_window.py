@@ -102,7 +102,7 @@ def axial_force(n: float, Bi: float, delta: float) -> tuple[float, float]:
 
 
 def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> CylinderSolution:
-    """Flow and drag at 0 <= delta < delta_c from the linear response (App. A.2); at
+    """Flow and drag below the row's overlap angle from the linear response (App. A.2); at
     delta = 0 it is the exact axial solution (A7)-(A8), with zero error bars.
 
     Parameters
@@ -110,8 +110,9 @@ def solve(n: float, Bi: float, delta: float, overlap: CylinderSolution) -> Cylin
     n, Bi, delta
         Power-law index, Bingham number (2.6) and motion angle, delta < overlap.delta.
     overlap
-        A full solve at delta_c = ``overlap_angle(n, Bi)`` (its converged flag and
-        error estimates carry over).
+        The row's overlap: a full solve at the candidate angle where :func:`accepts` takes
+        it, else at delta_c = ``overlap_angle(n, Bi)`` (its converged flag and error
+        estimates carry over; its angle is the module docstring's delta_c).
 
     Returns
     -------
@@ -163,4 +164,5 @@ def _relative(error: float, value: float) -> float:
     return abs(error / value) if math.isfinite(error) and value != 0.0 else 0.0
 
 
-__all__ = ["DEGREE", "DELTA_OVERLAP", "S_OVERLAP", "axial_force", "overlap_angle", "solve"]
+__all__ = ["DEGREE", "DELTA_OVERLAP", "S_CANDIDATE", "S_OVERLAP", "accepts", "axial_force",
+           "departures", "overlap_angle", "solve"]
