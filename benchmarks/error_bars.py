@@ -43,7 +43,9 @@ window at large Bi, cannot be checked by a full solve (``benchmarks/linear_windo
 checks the linear response's bar there against its own order). There the table's F_z is
 the exact axial drag (A8) at wall speed cos(delta) plus its delta^2 term, while a grid's
 F_z carries that grid's axial error, 1e-4 of F_z and more, far above the table's bar. So
-the deep reference's F_z levels are corrected by the difference with the exact axial drag
+wherever the default is the linear response (the deep window, and up to the candidate
+overlap angle in a row whose overlap is the candidate: :func:`linear_default`) the
+reference's F_z levels are corrected by the difference with the exact axial drag
 on each level's own grid (:func:`axial_corrected`): what is left is the grid's error in
 the tilt's effect alone. The raw reference F_z is kept beside it (``Fz_raw``).
 
@@ -64,7 +66,7 @@ own duality gap, :mod:`vpswim.cylinder.nesting`: it is not its grid's minimiser)
 and counted, and the bars are also counted over the certified references alone (a
 reference logged before the check is counted as unchecked, not as refuted). The
 default's own three levels are re-solved on its R and checked the same way (``DEFAULT LEVEL
-REFUTED``; not in the deep window, where the default is the linear response).
+REFUTED``; not where the default is the linear response).
 ``--recheck REGIMES`` solves the logged references of those regimes again where they lack
 the check. With ``--alg2``, ALG2 (``method="alg2"``, ``default``) is solved at up to 8
 points of Bi <= 64 and compared with the conic value within the two solvers' combined bars
@@ -91,7 +93,7 @@ from _output import write_result
 from _sample import REGIMES, PointLog, regime, table_grid
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder import conic, nesting, solve_cylinder
+from vpswim.cylinder import conic, linear_window, nesting, solve_cylinder
 from vpswim.cylinder.conic_program import SOLVED
 from vpswim.cylinder.window_axial import grid_error
 from vpswim.io import read_netcdf
@@ -192,6 +194,16 @@ def axial_corrected(n: float, Bi: float, delta: float, ref: dict) -> dict:
             "Fz_raw": ref["Fz"], "Fz_raw_est": ref["Fz_est"], "axial_corrected": levels}
 
 
+def linear_default(n: float, Bi: float, delta: float) -> bool:
+    """Whether the ``default`` value at a point is the linear response (App. A.2): below
+    delta_c, and up to the candidate angle where the row's overlap is the candidate
+    (``linear_window.accepts``)."""
+    if delta < linear_window.overlap_angle(n, Bi):
+        return True
+    return (delta < linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE)
+            and bool(conic.solve(n, Bi, delta).grid.get("linear_response")))
+
+
 def value(sol) -> dict:
     return {"Fx": sol.Fx, "Fz": sol.Fz, "Fx_error": sol.Fx_error, "Fz_error": sol.Fz_error,
             "D": sol.D, "converged": bool(sol.converged)}
@@ -221,9 +233,10 @@ def solve_point(task: tuple) -> dict:
     elif "reference" not in rec:
         sol = sol or conic.solve(n, Bi, delta)
         rec["reference"] = reference(n, Bi, delta, reference_grid(n, Bi, delta, sol), cells)
-    if name == "deep" and rec["reference"] is not None and "Fz_raw" not in rec["reference"]:
+    linear = name == "deep" or linear_default(n, Bi, delta)
+    if linear and rec["reference"] is not None and "Fz_raw" not in rec["reference"]:
         rec["reference"] = axial_corrected(n, Bi, delta, rec["reference"])
-    if name != "deep" and "default_levels" not in rec and rec.get("reference") is not None:
+    if not linear and "default_levels" not in rec and rec.get("reference") is not None:
         mapping = (sol or conic.solve(n, Bi, delta)).grid
         rec["default_levels"] = {k: v for k, v in reference(n, Bi, delta, mapping,
                                                             mapping["ntheta"], None).items()
@@ -410,8 +423,9 @@ def main(argv: list[str] | None = None) -> int:
         if prior is not None and _stale_reference(prior, pt[0], args):
             prior = {k: v for k, v in prior.items() if k != "reference"}
         checked = prior is not None and "reference" in prior and (
-            prior["reference"] is None or "default_levels" in prior
-            or (pt[0] == "deep" and "Fz_raw" in prior["reference"]))
+            prior["reference"] is None or ("Fz_raw" in prior["reference"]
+                                           if pt[0] == "deep" or linear_default(*pt[1:])
+                                           else "default_levels" in prior))
         if checked and ("alg2" in prior or pt not in alg2):
             ready.append({**prior, "default": table.get(pt[1:]) or prior["solved"]})
         else:
