@@ -57,8 +57,8 @@ def in_band(n: float, Bi: float, delta: float) -> bool:
 
 def moved(old: str, new: str, threshold: float) -> list[tuple[float, float, float]]:
     """The band's points whose F_x differs between two tables by more than ``threshold``."""
-    with xr.open_dataset(old) as a, xr.open_dataset(new) as b:
-        change = np.abs(b["Fx"].values / a["Fx"].values - 1.0)
+    with xr.open_dataset(old) as a, xr.open_dataset(new) as b, np.errstate(invalid="ignore"):
+        change = np.abs(b["Fx"].values / a["Fx"].values - 1.0)  # NaN at delta = 0
         ns, bis, deltas = (a[k].values for k in ("n", "Bi", "delta"))
     return [(float(ns[i]), float(bis[j]), float(deltas[k]))
             for i, j, k in zip(*np.nonzero(change > threshold), strict=True)
