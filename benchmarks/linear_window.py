@@ -9,8 +9,11 @@ Fx = delta L(n, Bi) is resolved, and prints:
   assumes; differences cancel the full solve's own systematic error);
 * the correction M delta^2 fitted from those differences, and at the table's first angle
   below delta_c (delta_c / 2.26, the window grid's ratio) the effectivity
-  |M delta^2| / (relative error bar): at most 1 where the bar holds. The bar is built from
-  d(1) and the full solve's estimate alone, so the fit is an independent check of it;
+  |M delta^2| / (relative error bar) of the preset's value there: at most 1 where the bar
+  holds. The bar is built from the row's overlap solve alone (at delta_c, or at the
+  candidate angle 3 delta_c where ``linear_window.accepts`` it: column ``overlap``), so
+  the fit is an independent check of it; where the row's overlap is the candidate, the
+  same at 2 delta_c, where the preset's value is the linear response too (``eff2``);
 * the same for F_z against its second-order value (``linear_window.axial_force``), fitted
   as a delta^2 departure like the bar (where the expansion holds it is delta^4, and the
   fit then overstates it).
@@ -38,14 +41,19 @@ def measure(n: float, Bi: float, resolution: str) -> dict:
     t0 = time.perf_counter()
     L = transverse_linear_response(n, Bi)
     d_c = linear_window.overlap_angle(n, Bi)
-    sols = [conic.solve(n, Bi, k * d_c, resolution=resolution) for k in (1.0, 2.0, 4.0)]
+    sols = [conic._full(n, Bi, k * d_c, resolution, None, None, None) for k in (1.0, 2.0, 4.0)]
     delta = d_c / GRID_RATIO
-    below = linear_window.solve(n, Bi, delta, sols[0])
+    below = conic.solve(n, Bi, delta, resolution=resolution)
+    between = conic.solve(n, Bi, 2.0 * d_c, resolution=resolution)
     x = _scaling([s.Fx / (s.delta * L) - 1.0 for s in sols], delta / d_c,
                  below.Fx_error / abs(below.Fx))
+    band = (x["fitted_correction"] * (2.0 * GRID_RATIO) ** 2
+            / (between.Fx_error / abs(between.Fx))
+            if between.grid.get("linear_response") else math.nan)
     z = _scaling([s.Fz / linear_window.axial_force(n, Bi, s.delta)[0] - 1.0 for s in sols],
                  delta / d_c, below.Fz_error / abs(below.Fz))
-    return {"n": n, "Bi": Bi, "delta_c": d_c, **x, **{f"z_{k}": v for k, v in z.items()},
+    return {"n": n, "Bi": Bi, "delta_c": d_c, "overlap": below.grid["delta_overlap"] / d_c,
+            "band_effectivity": band, **x, **{f"z_{k}": v for k, v in z.items()},
             "full_Fx_error": sols[0].Fx_error, "full_Fz_error": sols[0].Fz_error,
             "converged": all(s.converged for s in sols), "seconds": time.perf_counter() - t0}
 
@@ -71,7 +79,7 @@ def main() -> None:
     print(f"{'':23}  Fx: departure from delta L{'':31}|  Fz: from second order")
     print(f"{'n':>4} {'Bi':>6} {'delta_c':>9} {'d(1)':>9} {'d(2)':>9} {'d(4)':>9} "
           f"{'order':>6} {'|M d^2|':>9} {'bar':>9} {'eff':>6} | {'d(1)':>9} {'order':>6} "
-          f"{'|M d^2|':>9} {'bar':>9} {'eff':>6} {'s':>5}")
+          f"{'|M d^2|':>9} {'bar':>9} {'eff':>6} {'overlap':>7} {'eff2':>6} {'s':>5}")
     for n in (0.5, 1.0, 2.0):
         for Bi in Bis:
             r = measure(n, Bi, args.resolution)
@@ -81,11 +89,13 @@ def main() -> None:
                   f"{r['order']:6.2f} {r['fitted_correction']:9.2e} {r['bar']:9.2e} "
                   f"{r['effectivity']:6.3f} | {r['z_departures'][0]:+9.2e} {r['z_order']:6.2f} "
                   f"{r['z_fitted_correction']:9.2e} {r['z_bar']:9.2e} "
-                  f"{r['z_effectivity']:6.3f} {r['seconds']:5.0f}", flush=True)
-    for key, name in (("effectivity", "Fx"), ("z_effectivity", "Fz")):
-        held = sum(r[key] <= 1.0 for r in rows)
-        print(f"{name} bar holds (effectivity <= 1) at {held} of {len(rows)} rows; "
-              f"max effectivity {max(r[key] for r in rows):.3f}")
+                  f"{r['z_effectivity']:6.3f} {r['overlap']:7.2f} {r['band_effectivity']:6.3f} "
+                  f"{r['seconds']:5.0f}", flush=True)
+    for key, name in (("effectivity", "Fx"), ("z_effectivity", "Fz"),
+                      ("band_effectivity", "Fx at 2 delta_c")):
+        eff = [r[key] for r in rows if math.isfinite(r[key])]
+        print(f"{name} bar holds (effectivity <= 1) at {sum(e <= 1.0 for e in eff)} of "
+              f"{len(eff)} rows; max effectivity {max(eff, default=math.nan):.3f}")
     write_result(__file__, {"resolution": args.resolution, "rows": rows})
 
 
