@@ -14,17 +14,16 @@ rule (:func:`vpswim.cylinder.conic.axial_sheath`) is that the finest level's
 sigma = |F_x U_x| / D is below SIGMA_TIGHT and its outer yield radius r_y has
 r_y - 1 <= SHEATH (r_p - 1), r_p the exact axial one (A8).
 
-For every point of a log of ``benchmarks/error_bars.py`` that the full solve serves
-(delta_c <= delta < pi/2, ``linear_window.overlap_angle``) this solves the default preset
-and prints sigma, the sheath ratio (r_y - 1) / (r_p - 1), the defect, and F_z without and with it
-against the logged reference (160^2 and its halvings, on the default's R), each difference
-with its bar; and the same against the reference less its own levels' axial defect (the
-reference's own error estimate is printed beside). The summary gives the largest ratio
-among the points where the defect is applied, the smallest among the others with
-sigma < SIGMA_TIGHT, how often
-the defect brought F_z closer to each reference, and the bars' hold counts, in
-results/benchmarks/axial_defect.json.
-"""
+For every point of a log of ``benchmarks/error_bars.py`` that the full solve serves (delta_c
+<= delta < pi/2, ``linear_window.overlap_angle``) this solves the default preset's full
+program (``conic._full``: up to the candidate overlap angle the preset may hold the linear
+response instead) and prints sigma, the sheath ratio (r_y - 1) / (r_p - 1), the defect, and
+F_z without and with it against the logged reference (160^2 and its halvings, on the
+default's R), each difference with its bar; and the same against the reference less its own
+levels' axial defect (the reference's own error estimate is printed beside). The summary
+gives the largest ratio among the points where the defect is applied, the smallest among the
+others with sigma < SIGMA_TIGHT, how often the defect brought F_z closer to each reference,
+and the bars' hold counts, in results/benchmarks/axial_defect.json. """
 
 from __future__ import annotations
 
@@ -49,7 +48,7 @@ def reference_defect(n: float, Bi: float, delta: float, ref: dict) -> float:
 def point(rec: dict) -> dict:
     """The default solve at a logged point, its sheath ratio, and both references."""
     n, Bi, delta, ref = rec["n"], rec["Bi"], rec["delta"], rec["reference"]
-    sol = conic.solve(n, Bi, delta)
+    sol = conic._full(n, Bi, delta, "default", None, None, None)
     g = sol.grid
     U = (math.sin(delta), math.cos(delta))
     spec = {**conic._spec("default"), "nr": g["nr"], "ntheta": g["ntheta"]}

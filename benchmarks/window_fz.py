@@ -19,8 +19,9 @@ table is 11 % of the term from it). So the points are those with delta <=
 ``linear_window.DELTA_OVERLAP`` and e = max(s, delta) <= ``--s-max``; the reference's own
 error is taken as e^2 |term|, and the bar holds where |difference| <= bar + e^2 |term|.
 Points with |difference| below e^2 |term| cannot judge the bar and are counted apart (not
-decisive). Below the overlap angle delta_c (``linear_window.overlap_angle``) the table holds
-the second-order value itself: those points are counted apart (``carried``), with the largest
+decisive). Below the row's overlap angle (``linear_window``: delta_c, or the candidate
+angle where the row's overlap is the candidate) the table holds the second-order value
+itself, to rounding: those points are counted apart (``carried``), with the largest
 difference there, which is the Ritz error of the delta^2 term or less. With ``--points`` (a
 log of ``benchmarks/error_bars.py``) it also prints each logged reference F_z there against
 the second-order value. The counts per n go to
@@ -38,7 +39,7 @@ from _output import write_result
 from _sample import load_table
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder.linear_window import DELTA_OVERLAP, overlap_angle
+from vpswim.cylinder.linear_window import DELTA_OVERLAP
 from vpswim.cylinder.window_axial import axial_force
 
 
@@ -67,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
                 row = {"n": float(n), "Bi": float(Bi), "delta": float(delta), "s": s,
                        "Fz": Fz, "bar": bar, "term": term, "diff": Fz - ref,
                        "diff_first": Fz - (ref - term), "ref_error": e**2 * abs(term),
-                       "carried": bool(delta < overlap_angle(float(n), float(Bi)))}
+                       "carried": bool(abs(Fz - ref) <= 1e-12 * abs(ref))}
                 rows.append(row)
                 print(f"{n:4g} {Bi:8.4g} {delta:9.3g} {s:6.3f} | {Fz:14.8g} {bar:8.2e} "
                       f"{term:9.2e} {row['diff']:+9.2e} {_eff(row['diff'], bar):6.2f} | "
