@@ -23,7 +23,8 @@ default's R), each difference with its bar; and the same against the reference l
 levels' axial defect (the reference's own error estimate is printed beside). The summary
 gives the largest ratio among the points where the defect is applied, the smallest among the
 others with sigma < SIGMA_TIGHT, how often the defect brought F_z closer to each reference,
-and the bars' hold counts, in results/benchmarks/axial_defect.json. """
+and the bars' hold counts, in results/benchmarks/axial_defect.json.
+"""
 
 from __future__ import annotations
 
