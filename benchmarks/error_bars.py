@@ -194,14 +194,20 @@ def axial_corrected(n: float, Bi: float, delta: float, ref: dict) -> dict:
             "Fz_raw": ref["Fz"], "Fz_raw_est": ref["Fz_est"], "axial_corrected": levels}
 
 
+def in_band(n: float, Bi: float, delta: float) -> bool:
+    """delta_c <= delta < delta_a (the candidate overlap angle): where the row's overlap
+    rule picks between the linear response and the full program."""
+    return (linear_window.overlap_angle(n, Bi) <= delta
+            < linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE))
+
+
 def linear_default(n: float, Bi: float, delta: float) -> bool:
     """Whether the ``default`` value at a point is the linear response (App. A.2): below
     delta_c, and up to the candidate angle where the row's overlap is the candidate
     (``linear_window.accepts``)."""
     if delta < linear_window.overlap_angle(n, Bi):
         return True
-    return (delta < linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE)
-            and bool(conic.solve(n, Bi, delta).grid.get("linear_response")))
+    return in_band(n, Bi, delta) and bool(conic.solve(n, Bi, delta).grid.get("linear_response"))
 
 
 def value(sol) -> dict:

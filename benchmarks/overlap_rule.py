@@ -31,28 +31,18 @@ results/benchmarks/overlap_rule.json.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import multiprocessing
 from functools import cache
-from pathlib import Path
 
 import numpy as np
 import xarray as xr
 from _output import write_result
-from error_bars import certified, reference
+from _sample import PointLog
+from error_bars import REL_GOAL, certified, in_band, reference
 
 from vpswim.asymptotics.cylinder import window_coordinate
-from vpswim.cylinder import conic, linear_window
-
-#: The window's accuracy goal for F_x, of itself.
-GOAL = 1e-2
-
-
-def in_band(n: float, Bi: float, delta: float) -> bool:
-    """delta_c <= delta < delta_a: where the rule picks between the two values."""
-    return (linear_window.overlap_angle(n, Bi) <= delta
-            < linear_window.overlap_angle(n, Bi, linear_window.S_CANDIDATE))
+from vpswim.cylinder import conic
 
 
 def moved(old: str, new: str, threshold: float) -> list[tuple[float, float, float]]:
@@ -78,17 +68,6 @@ def solve_reference(point: tuple[float, float, float]) -> dict:
                                                                      160)}
 
 
-def read(paths: list[str]) -> dict:
-    records = {}
-    for path in paths:
-        if Path(path).exists():
-            with open(path) as fh:
-                for line in fh:
-                    rec = json.loads(line)
-                    records[rec["n"], rec["Bi"], rec["delta"]] = rec
-    return records
-
-
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--points", nargs="*", default=[])
@@ -97,18 +76,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--log", default="results/benchmarks/overlap_rule.points.jsonl")
     p.add_argument("--jobs", type=int, default=1)
     args = p.parse_args(argv)
-    records = {key: rec for key, rec in read(args.points).items()
+    records = {key: rec for path in args.points for key, rec in PointLog(path).done.items()
                if rec.get("reference") and rec.get("regime") != "deep" and in_band(*key)}
     if args.moved:
-        points, logged = moved(*args.moved, args.threshold), read([args.log])
-        todo = [pt for pt in points if pt not in logged]
+        points, log = moved(*args.moved, args.threshold), PointLog(args.log)
+        todo = [pt for pt in points if log.get(pt) is None]
         print(f"# {len(todo)} moved points to solve references for", flush=True)
-        Path(args.log).parent.mkdir(parents=True, exist_ok=True)
-        with multiprocessing.Pool(args.jobs) as pool, open(args.log, "a") as fh:
+        with multiprocessing.Pool(args.jobs) as pool:
             for rec in pool.imap_unordered(solve_reference, todo):
-                fh.write(json.dumps(rec) + "\n")
-                fh.flush()
-        records.update({key: rec for key, rec in read([args.log]).items() if key in points})
+                log.append(rec)
+        records.update({pt: log.get(pt) for pt in points})
     rows = []
     print(f"{'n':>4} {'Bi':>8} {'delta':>9} {'s':>5} | {'full err':>9} {'bar':>8} | "
           f"{'rule err':>9} {'bar':>8} {'route':>8}")
@@ -124,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
             err = abs(sol.Fx - ref["Fx"])
             row[name] = {"Fx": sol.Fx, "bar": sol.Fx_error, "error": err / abs(ref["Fx"]),
                          "holds": bool(err <= sol.Fx_error),
-                         "goal": bool(err <= GOAL * abs(ref["Fx"]))}
+                         "goal": bool(err <= REL_GOAL * abs(ref["Fx"]))}
         rows.append(row)
         f, r = row["full"], row["rule"]
         print(f"{n:4g} {Bi:8.4g} {delta:9.3g} {row['s']:5.2f} | {f['error']:9.2e} "
