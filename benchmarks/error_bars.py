@@ -261,8 +261,19 @@ def certified(ref: dict) -> bool:
             and ref["energy_gap"] <= conic.GAP_TOL and not ref.get("refuted", False))
 
 
+def meets_goal(error: float, value: float, size: float) -> bool:
+    """Whether an error in a component of value ``value`` meets the accuracy goal (ABS_GOAL of
+    |F| = ``size``, and REL_GOAL of the component where it is at least BIG of |F|)."""
+    return bool(error <= ABS_GOAL * size and (abs(value) < BIG * size
+                                               or error <= REL_GOAL * abs(value)))
+
+
 def assess(rec: dict) -> dict | None:
-    """Per component the actual error, effectivity and verdicts (None: no reference)."""
+    """Per component the actual error, effectivity and verdicts (None: no reference). The
+    goal is judged on the actual error, and also with the reference's own estimate counted
+    against the value (``goal_sure``: met even at actual + ref_est) and for it
+    (``goal_missed``: missed even at actual - ref_est); elsewhere the reference cannot
+    decide it."""
     ref = rec["reference"]
     if ref is None:
         return None
@@ -271,15 +282,15 @@ def assess(rec: dict) -> dict | None:
     out = {}
     for c in ("Fx", "Fz"):
         actual, bar, est = abs(F[c] - ref[c]), F[f"{c}_error"], ref[f"{c}_est"]
-        goal = actual <= ABS_GOAL * size and (abs(ref[c]) < BIG * size
-                                              or actual <= REL_GOAL * abs(ref[c]))
         out[c] = {"actual": actual, "bar": bar, "effectivity": actual / bar if bar > 0 else
                   (0.0 if actual == 0 else math.inf),
                   "holds": bool(actual <= bar), "holds_with_ref": bool(actual <= bar + est),
-                  "goal": bool(goal)}
-    out["holds"] = out["Fx"]["holds"] and out["Fz"]["holds"]
-    out["holds_with_ref"] = out["Fx"]["holds_with_ref"] and out["Fz"]["holds_with_ref"]
-    out["goal"] = out["Fx"]["goal"] and out["Fz"]["goal"]
+                  "goal": meets_goal(actual, ref[c], size),
+                  "goal_sure": meets_goal(actual + est, ref[c], size),
+                  "goal_missed": not meets_goal(max(actual - est, 0.0), ref[c], size)}
+    for key in ("holds", "holds_with_ref", "goal", "goal_sure"):
+        out[key] = out["Fx"][key] and out["Fz"][key]
+    out["goal_missed"] = out["Fx"]["goal_missed"] or out["Fz"]["goal_missed"]
     out["certified"] = certified(ref)
     out["checked"] = "refuted" in ref
     if rec.get("alg2") and rec["alg2"]["converged"]:
@@ -336,6 +347,8 @@ def summarise(records: list[dict]) -> dict:
                 "holds": float(np.mean([a["holds"] for _, a in rated])),
                 "holds_with_ref": float(np.mean([a["holds_with_ref"] for _, a in rated])),
                 "goal": float(np.mean([a["goal"] for _, a in rated])),
+                "goal_sure": float(np.mean([a["goal_sure"] for _, a in rated])),
+                "goal_missed": float(np.mean([a["goal_missed"] for _, a in rated])),
                 "uncertified_references": sum(not a["certified"] for _, a in rated),
                 "refuted_defaults": sum(bool(r.get("default_levels", {}).get("refuted"))
                                         for r, _ in rated),
@@ -452,7 +465,8 @@ def main(argv: list[str] | None = None) -> int:
     order = {pt[1:]: i for i, pt in enumerate(points)}
     records = sorted(ready, key=lambda rec: order[(rec["n"], rec["Bi"], rec["delta"])])
     summary = summarise(records)
-    print(f"\n{'regime':>9} {'points':>6} {'hold':>5} {'+ref':>5} {'goal':>5} "
+    print(f"\n{'regime':>9} {'points':>6} {'hold':>5} {'+ref':>5} {'goal':>5} {'sure':>5} "
+          f"{'miss':>5} "
           f"{'eff median Fx/Fz':>17} {'eff max Fx/Fz':>15} {'ref cpu s':>9}")
     for name, row in summary.items():
         if "holds" not in row:
@@ -460,7 +474,8 @@ def main(argv: list[str] | None = None) -> int:
             continue
         med, big = row["effectivity_median"], row["effectivity_max"]
         print(f"{name:>9} {row['points']:6d} {row['holds']:5.0%} {row['holds_with_ref']:5.0%} "
-              f"{row['goal']:5.0%} {med[0]:8.2f}/{med[1]:<8.2f} {big[0]:7.2f}/{big[1]:<7.2f} "
+              f"{row['goal']:5.0%} {row['goal_sure']:5.0%} {row['goal_missed']:5.0%} "
+              f"{med[0]:8.2f}/{med[1]:<8.2f} {big[0]:7.2f}/{big[1]:<7.2f} "
               f"{row['ref_cpu_median']:9.0f}"
               + (f"  skipped {row['skipped']}" if row["skipped"] else "")
               + (f"  uncertified references {row['uncertified_references']}"
@@ -472,7 +487,8 @@ def main(argv: list[str] | None = None) -> int:
                  f"{row['unchecked_references']})")
               + (f"  alg2 within bars {row['alg2_within']}" if "alg2_within" in row else ""))
     print(f"goal: bars hold at >= 95 % of the points; accuracy {ABS_GOAL:.1%} of |F| "
-          f"({REL_GOAL:.0%} of a component >= {BIG:.0%} of |F|)")
+          f"({REL_GOAL:.0%} of a component >= {BIG:.0%} of |F|); 'sure': met with the "
+          "reference's estimate counted against the value, 'miss': missed with it counted for")
     write_result(__file__, {"table": args.table or None, "ref_cells": args.ref_cells,
                             "seed": args.seed, "per_regime": args.per_regime,
                             "sigma_min": args.sigma_min, "summary": summary,
