@@ -18,8 +18,8 @@ Rules, with d1 = f_N - f_N/2, d2 = f_N/2 - f_N/4 and p the observed order:
 
 - ``no_floor``: the rule before the slow-order floor: the order clipped to
   ``conic.ORDER_RANGE`` for the value, the bar at the clipped or the observed order,
-  whichever is larger; the spread of the levels where they are not monotone or their
-  differences grow;
+  whichever is larger; the finest level and the spread of the levels where they are not
+  monotone or their differences grow;
 - ``order_cap``: ``no_floor``, but the bar is at least the error the coarser pair predicts
   for the finest level at the fastest order allowed, |d2| / (2^p_hi (2^p_hi - 1)), p_hi the
   top of ``conic.ORDER_RANGE``;
@@ -28,15 +28,21 @@ Rules, with d1 = f_N - f_N/2, d2 = f_N/2 - f_N/4 and p the observed order:
   |d2| / (2^p_lo (2^p_lo - 1)), p_lo the bottom of ``conic.ORDER_RANGE``;
 - ``twice``: ``no_floor`` with the bar doubled;
 - ``last_move``: ``no_floor``, with the bar at least |d1| (the correction at order 1);
-- ``last_move_slow``: the larger of ``last_move`` and ``current``.
+- ``last_move_slow``: the larger of ``last_move`` and ``current``;
+- ``growing_f_n``: ``current`` as it was before monotone levels whose last difference did
+  not shrink were extrapolated (at the slowest admitted order, the bar reaching every level):
+  the finest level, with the spread of the levels as its bar. On the refined seed-2023 log
+  ``current`` meets the accuracy goal (column ``g``) at 46 of the 50 usable points against
+  44, on the first seed-2023 log at 48 of 51 against 46, with the same bars holding.
 
 The rules other than ``no_floor`` were written after looking at the sample of
 ``error_bars.py``'s default seed (2022). A sample of another seed (``error_bars.py --seed
 2023 --points <file>``, then this script with ``--points <file>``) checks them on points
 they were not written on.
 
-It checks first that every rule reproduces the tabulated value of every point it counts
-(by 1e-9 of |F|), i.e. that the logged levels are the table's. Where the default's flow is
+It checks that ``current`` (or, for a log written before that change, ``growing_f_n``)
+reproduces the tabulated value of every point it counts (by 1e-9 of |F|), i.e. that the
+logged levels are the table's. Where the default's flow is
 the axial sheath perturbed, the table's F_z is the levels' less their axial defect, with the
 defect's size added to the bar (``conic.axial_defect``); where the logged F_z levels do not
 give the tabulated F_z, the defect of their grids (:func:`defect`) is applied so, and the
@@ -54,7 +60,7 @@ from collections.abc import Callable
 import numpy as np
 from _output import write_result
 from _sample import REGIMES
-from error_bars import certified, level_errors
+from error_bars import certified, level_errors, meets_goal
 
 from vpswim.cylinder import conic
 
@@ -66,11 +72,21 @@ def current(f: np.ndarray) -> tuple[float, float]:
     return value, bar
 
 
-def no_floor(f: np.ndarray) -> tuple[float, float]:
-    value, order, _ = conic.richardson(f)
+def growing_f_n(f: np.ndarray) -> tuple[float, float]:
+    """``current`` before monotone levels whose last difference did not shrink were
+    extrapolated: there the value was f_N and the bar the spread of the levels."""
     d1, d2 = f[0] - f[1], f[1] - f[2]
-    if math.isinf(order):
+    if d1 * d2 > 0.0 and abs(d2) <= abs(d1):
+        return float(f[0]), float(np.ptp(f))
+    return current(f)
+
+
+def no_floor(f: np.ndarray) -> tuple[float, float]:
+    value, _ = growing_f_n(f)
+    d1, d2 = f[0] - f[1], f[1] - f[2]
+    if d1 * d2 <= 0.0 or abs(d2) <= abs(d1):
         return value, float(np.ptp(f))
+    order = float(np.clip(math.log2(d2 / d1), *conic.ORDER_RANGE))
     return value, abs(d1) / (2.0 ** min(order, math.log2(d2 / d1)) - 1.0)
 
 
@@ -97,17 +113,16 @@ def last_move_slow(f: np.ndarray) -> tuple[float, float]:
 
 RULES: dict[str, Rule] = {"no_floor": no_floor, "order_cap": order_cap, "current": current,
                           "twice": twice, "last_move": last_move,
-                          "last_move_slow": last_move_slow}
+                          "last_move_slow": last_move_slow, "growing_f_n": growing_f_n}
 
 
-def defect(rec: dict) -> float:
-    """The axial defect of a record's default levels (``conic.axial_defect``): each level
-    grid's error in the axial drag (on the reference's R, which is the default's),
-    extrapolated as F_z is."""
+def defect_levels(rec: dict) -> np.ndarray:
+    """The axial defect of each of a record's default levels (``conic.axial_defect``): each
+    level grid's error in the axial drag (on the reference's R, which is the default's); a
+    rule extrapolates them as it does F_z."""
     ref = rec["reference"]
     grids = {"R": ref["R"], "tol": ref["tol"], "levels": rec["default_levels"]["levels"]}
-    return conic.richardson(np.array(level_errors(rec["n"], rec["Bi"], rec["delta"],
-                                                  grids)))[0]
+    return np.array(level_errors(rec["n"], rec["Bi"], rec["delta"], grids))
 
 
 def usable(rec: dict) -> bool:
@@ -133,35 +148,42 @@ def main(argv: list[str] | None = None) -> int:
     points = [rec for rec in records.values() if usable(rec)]
     rows: dict[str, dict[str, list]] = {}
     applied = 0
+    checked: dict[str, list[bool]] = {"current": [], "growing_f_n": []}
     for rec in points:
         ref, F = rec["reference"], rec["default"]
         levels = np.array(rec["default_levels"]["levels"])
         size = math.hypot(ref["Fx"], ref["Fz"])
         base = {}
-        shift = 0.0
-        if abs(current(levels[:, 3])[0] - F["Fz"]) > 1e-9 * size:
-            shift = defect(rec)
+        errors = None
+        if min(abs(rule(levels[:, 3])[0] - F["Fz"])
+               for rule in (current, growing_f_n)) > 1e-9 * size:
+            errors = defect_levels(rec)
             applied += 1
         for rule_name, rule in RULES.items():
-            holds, bars = True, []
+            holds, goal, bars = True, True, []
+            shift = 0.0 if errors is None else rule(errors)[0]
             for k, c in enumerate(("Fx", "Fz")):
                 value, bar = rule(levels[:, 2 + k])
                 if c == "Fz":
                     value, bar = value - shift, bar + abs(shift)
-                if abs(value - F[c]) > 1e-9 * size:
-                    sys.exit(f"the logged levels of {rec['n'], rec['Bi'], rec['delta']} do not "
-                             f"give the tabulated {c}: {value} against {F[c]}")
+                if rule_name in ("current", "growing_f_n"):
+                    checked[rule_name].append(abs(value - F[c]) <= 1e-9 * size)
                 holds &= abs(value - ref[c]) <= bar
+                goal &= meets_goal(abs(value - ref[c]), ref[c], size)
                 bars.append(bar)
             base.setdefault(rule_name, bars)
             ratio = [b / c for b, c in zip(bars, base["no_floor"], strict=True) if c > 0]
             for name in (rec["regime"], "all"):
                 row = rows.setdefault(name, {}).setdefault(rule_name, [])
-                row.append((holds, ratio))
+                row.append((holds, ratio, goal))
+    if not any(all(ok) for ok in checked.values()):
+        sys.exit(f"the logged levels do not give the tabulated values under either rule: "
+                 f"{sum(checked['current'])} and {sum(checked['growing_f_n'])} of "
+                 f"{len(checked['current'])} components match")
     print(f"{len(points)} usable points of {len(records)} logged "
           f"(certified reference, unrefuted default levels, not deep) in {args.points}; "
           f"the axial defect applied at {applied}")
-    print(f"{'regime':>10} " + " ".join(f"{r:>15}" for r in RULES))
+    print(f"{'regime':>10} " + " ".join(f"{r:>17}" for r in RULES))
     out = {}
     for name in (*REGIMES, "all"):
         if name not in rows:
@@ -169,13 +191,16 @@ def main(argv: list[str] | None = None) -> int:
         cells, out[name] = [], {}
         for rule_name in RULES:
             got = rows[name][rule_name]
-            held = sum(h for h, _ in got)
-            ratios = [x for _, r in got for x in r]
+            held = sum(h for h, _, _ in got)
+            met = sum(g for _, _, g in got)
+            ratios = [x for _, r, _ in got for x in r]
             med = float(np.median(ratios)) if ratios else math.nan
-            out[name][rule_name] = {"holds": held, "points": len(got), "bar_ratio_median": med}
-            cells.append(f"{held:>2}/{len(got):<2} x{med:5.2f}")
-        print(f"{name:>10} " + " ".join(f"{c:>15}" for c in cells))
-    print("cells: points whose bars hold / points, and the median bar over no_floor's")
+            out[name][rule_name] = {"holds": held, "points": len(got), "bar_ratio_median": med,
+                                    "goal": met}
+            cells.append(f"{held:>2}/{len(got):<2} x{med:4.2f} g{met:>2}")
+        print(f"{name:>10} " + " ".join(f"{c:>17}" for c in cells))
+    print("cells: points whose bars hold / points, the median bar over no_floor's, and the "
+          "points whose value meets the accuracy goal (g)")
     write_result(__file__, {"points": len(points), "source": args.points,
                             "axial_defect_applied": applied,
                             "rules": list(RULES), "regimes": out})

@@ -227,9 +227,11 @@ def test_richardson_extrapolates_only_monotone_levels() -> None:
     what the coarser difference 12 predicts for the finest level at the slowest admitted
     order 1.5, 12 / (2^1.5 (2^1.5 - 1)), above the correction 1; f = 1 + h on h = 1, 2, 4
     (order 1, below ORDER_RANGE) is extrapolated at the clipped order but its error bar is
-    the first-order correction, which bounds the true error; a sequence that is not
-    monotone, or whose differences grow, is returned unextrapolated with the spread of its
-    levels as its error estimate."""
+    the first-order correction, which bounds the true error; monotone levels whose last
+    difference did not shrink are extrapolated from it at the slowest admitted order, with
+    an error estimate that reaches every level, and the same holds continuously on either
+    side of a last difference equal to the coarser one; a sequence that is not monotone is
+    returned unextrapolated with the spread of its levels as its error estimate."""
     value, order, error = conic.richardson(np.array([2.0, 5.0, 17.0]))
     slow = 2.0 ** conic.ORDER_RANGE[0]
     assert (value, order, error) == pytest.approx((1.0, 2.0, 12.0 / (slow * (slow - 1.0))))
@@ -238,8 +240,13 @@ def test_richardson_extrapolates_only_monotone_levels() -> None:
     assert error == pytest.approx(1.0) and error >= abs(value - 1.0)
     value, order, error = conic.richardson(np.array([1.0, 1.1, 0.95]))
     assert value == 1.0 and math.isinf(order) and error == pytest.approx(0.15)
-    value, order, error = conic.richardson(np.array([1.0, 1.2, 1.3]))
-    assert value == 1.0 and math.isinf(order) and error == pytest.approx(0.3)
+    levels = np.array([1.0, 1.2, 1.3])
+    value, order, error = conic.richardson(levels)
+    assert value == pytest.approx(1.0 - 0.2 / (slow - 1.0)) and order == conic.ORDER_RANGE[0]
+    assert error == pytest.approx(np.max(np.abs(levels - value)))
+    below = conic.richardson(np.array([1.0, 1.2, 1.4 - 1e-9]))
+    above = conic.richardson(np.array([1.0, 1.2, 1.4 + 1e-9]))
+    assert below[0] == pytest.approx(above[0], abs=1e-8)
 
 
 def test_extrapolated_dissipation_keeps_the_energy_identity() -> None:

@@ -440,18 +440,24 @@ def richardson(f: np.ndarray) -> tuple[float, float, float]:
     the observed one (an order never counts for more than was observed), and what the
     coarser difference predicts for the finest level at the slowest order admitted,
     |f_N/2 - f_N/4| / (2^p_lo (2^p_lo - 1)): a last difference that fell faster than any
-    order in ORDER_RANGE is taken for a crossing, not for convergence
-    (benchmarks/bar_rules.py). Where the levels are not monotone, or their differences do
-    not shrink, nothing is extrapolated: the value is f_N, the order inf and the error
-    estimate the spread of the three levels.
+    order in ORDER_RANGE is taken for a crossing, not for convergence. Where the levels are
+    monotone but the last difference did not shrink (the coarse levels are not yet in the
+    asymptotic range), the value is extrapolated from the last difference at the slowest
+    order admitted, p_lo, as it is where the difference shrank by less than 2^p_lo, and the
+    error estimate reaches every level. Where the levels are not monotone nothing is
+    extrapolated: the value is f_N, the order inf and the error estimate the spread of the
+    three levels (benchmarks/bar_rules.py).
     """
     d1, d2 = f[0] - f[1], f[1] - f[2]
-    if d1 * d2 <= 0.0 or abs(d2) <= abs(d1):
+    if d1 * d2 <= 0.0:
         return float(f[0]), math.inf, float(np.ptp(f))
+    slow = 2.0 ** ORDER_RANGE[0]
+    if abs(d2) <= abs(d1):
+        value = float(f[0] + d1 / (slow - 1.0))
+        return value, ORDER_RANGE[0], float(np.max(np.abs(f - value)))
     observed = math.log2(d2 / d1)
     p = float(np.clip(observed, *ORDER_RANGE))
     correction = d1 / (2.0**p - 1.0)
-    slow = 2.0 ** ORDER_RANGE[0]
     return (float(f[0] + correction), p,
             max(float(abs(d1) / (2.0 ** min(p, observed) - 1.0)),
                 float(abs(d2) / (slow * (slow - 1.0)))))
