@@ -45,7 +45,7 @@ reproduces the tabulated value of every point it counts (by 1e-9 of |F|), i.e. t
 logged levels are the table's. Where the default's flow is
 the axial sheath perturbed, the table's F_z is the levels' less their axial defect, with the
 defect's size added to the bar (``conic.axial_defect``); where the logged F_z levels do not
-give the tabulated F_z, the defect of their grids (:func:`defect`) is applied so, and the
+give the tabulated F_z, the defect of their grids (:func:`defect_levels`) is applied so, and the
 value must then match. The counts go to results/benchmarks/bar_rules.json.
 """
 
@@ -86,8 +86,8 @@ def no_floor(f: np.ndarray) -> tuple[float, float]:
     d1, d2 = f[0] - f[1], f[1] - f[2]
     if d1 * d2 <= 0.0 or abs(d2) <= abs(d1):
         return value, float(np.ptp(f))
-    order = float(np.clip(math.log2(d2 / d1), *conic.ORDER_RANGE))
-    return value, abs(d1) / (2.0 ** min(order, math.log2(d2 / d1)) - 1.0)
+    # the smaller of the clipped and the observed order
+    return value, abs(d1) / (2.0 ** min(math.log2(d2 / d1), conic.ORDER_RANGE[1]) - 1.0)
 
 
 def order_cap(f: np.ndarray) -> tuple[float, float]:
@@ -148,7 +148,6 @@ def main(argv: list[str] | None = None) -> int:
     points = [rec for rec in records.values() if usable(rec)]
     rows: dict[str, dict[str, list]] = {}
     applied = 0
-    checked: dict[str, list[bool]] = {"current": [], "growing_f_n": []}
     for rec in points:
         ref, F = rec["reference"], rec["default"]
         levels = np.array(rec["default_levels"]["levels"])
@@ -159,6 +158,7 @@ def main(argv: list[str] | None = None) -> int:
                for rule in (current, growing_f_n)) > 1e-9 * size:
             errors = defect_levels(rec)
             applied += 1
+        matches = {"current": True, "growing_f_n": True}
         for rule_name, rule in RULES.items():
             holds, goal, bars = True, True, []
             shift = 0.0 if errors is None else rule(errors)[0]
@@ -166,8 +166,8 @@ def main(argv: list[str] | None = None) -> int:
                 value, bar = rule(levels[:, 2 + k])
                 if c == "Fz":
                     value, bar = value - shift, bar + abs(shift)
-                if rule_name in ("current", "growing_f_n"):
-                    checked[rule_name].append(abs(value - F[c]) <= 1e-9 * size)
+                if rule_name in matches:
+                    matches[rule_name] &= abs(value - F[c]) <= 1e-9 * size
                 holds &= abs(value - ref[c]) <= bar
                 goal &= meets_goal(abs(value - ref[c]), ref[c], size)
                 bars.append(bar)
@@ -176,10 +176,9 @@ def main(argv: list[str] | None = None) -> int:
             for name in (rec["regime"], "all"):
                 row = rows.setdefault(name, {}).setdefault(rule_name, [])
                 row.append((holds, ratio, goal))
-    if not any(all(ok) for ok in checked.values()):
-        sys.exit(f"the logged levels do not give the tabulated values under either rule: "
-                 f"{sum(checked['current'])} and {sum(checked['growing_f_n'])} of "
-                 f"{len(checked['current'])} components match")
+        if not any(matches.values()):
+            sys.exit(f"the logged levels of {rec['n'], rec['Bi'], rec['delta']} do not give "
+                     f"the tabulated value under either rule")
     print(f"{len(points)} usable points of {len(records)} logged "
           f"(certified reference, unrefuted default levels, not deep) in {args.points}; "
           f"the axial defect applied at {applied}")
