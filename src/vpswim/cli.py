@@ -75,7 +75,8 @@ def _parser() -> argparse.ArgumentParser:
                         "[0, pi/2] mapped by symmetry (App. A.1)")
     c.add_argument("--method", default=None, help="solver method: conic (default) | alg2")
     c.add_argument("--resolution", default="default",
-                   help=f"coarse | default | paper | an integer in {res} (memory-safe maximum)")
+                   help=f"coarse | default | paper | p2 (conic only: the P2 element) | an integer "
+                        f"in {res} (memory-safe maximum)")
     c.add_argument("--tol", type=float, default=None, help="convergence tolerance, in (0, 1)")
     c.add_argument("--json", action="store_true", help="one JSON object on one line")
     c.add_argument("--fields", default=None, help="write the fields to this NetCDF file")
@@ -204,7 +205,7 @@ def _swim(args: argparse.Namespace) -> dict:
 def _resolution(value: str) -> str | int:
     """A preset name or an integer base resolution within the memory-safe range."""
     lo, hi, _, _ = _range("base_resolution")
-    presets = ("coarse", "default", "paper")
+    presets = ("coarse", "default", "paper", "p2")
     if value in presets:
         return value
     try:

@@ -57,9 +57,10 @@ def solve_cylinder(
     method
         One of :data:`METHODS`.
     resolution
-        A preset name of the method (``"coarse"``, ``"default"``, ``"paper"``)
-        or an integer k: k radial cells for every method (conic: and k azimuthal cells on
-        [0, pi], no extrapolation; alg2: 4k/5 Fourier modes).
+        A preset name of the method (``"coarse"``, ``"default"``, ``"paper"``; for conic
+        also ``"p2"``, the P2 element of :mod:`vpswim.cylinder.conic_p2`) or an integer k:
+        k radial cells for every method (conic: and k azimuthal cells on [0, pi], no
+        extrapolation; alg2: 4k/5 Fourier modes).
     tol
         Convergence tolerance (method default if ``None``).
     warm_start

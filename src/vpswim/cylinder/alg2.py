@@ -37,6 +37,7 @@ from scipy import fft, sparse
 from scipy.interpolate import CubicSpline
 from scipy.linalg import lapack
 
+from vpswim._checks import require_choice
 from vpswim.cylinder import grid as grid_module
 from vpswim.cylinder.grid import PRESETS as GRID_PRESETS
 from vpswim.cylinder.grid import Grid, make_grid
@@ -431,6 +432,8 @@ def solve(
         is the outer radius) and the azimuths ``theta``.
     """
     start = time.perf_counter()
+    if isinstance(resolution, str):
+        require_choice("resolution", resolution, tuple(PRESETS))
     preset = PRESETS.get(str(resolution), PRESETS["default"])
     tol = preset["tol"] if tol is None else tol
     max_iter = preset["max_iter"] if max_iter is None else max_iter

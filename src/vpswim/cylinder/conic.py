@@ -39,7 +39,7 @@ from scipy import optimize
 
 from vpswim._checks import require_choice, require_range
 from vpswim.asymptotics.cylinder import axial_plug_radius_thin_gap, window_coordinate
-from vpswim.cylinder import axial, linear_window, nesting, window_axial, yield_surface
+from vpswim.cylinder import axial, conic_p2, linear_window, nesting, window_axial, yield_surface
 from vpswim.cylinder.conic_discrete import Discretisation, build, restrict, unfold
 from vpswim.cylinder.conic_program import SOLVED, ConicResult, solve_program
 from vpswim.cylinder.solution import CylinderSolution
@@ -63,13 +63,16 @@ FORE_AFT_QUADRATURE = "quarter"
 #: (benchmarks/bar_rules.py).
 ORDER_RANGE = (1.5, 2.5)
 #: Resolution presets: radial and azimuthal (on [0, pi]) cells; ``richardson`` adds the
-#: 1/2 and 1/4 grids on the same R (errors: benchmarks/cylinder.py, preset_accuracy.py).
+#: 1/2 and 1/4 grids on the same R (errors: benchmarks/cylinder.py, preset_accuracy.py);
+#: ``p2`` is the P2 element of conic_p2 on the default's grids (benchmarks/p2_element.py).
 PRESETS: dict[str, dict] = {
     "coarse": {"nr": 24, "ntheta": 24, "wall": WALL_FRACTION, "quadrature": QUADRATURE},
     "default": {"nr": 40, "ntheta": 40, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
                 "richardson": True},
     "paper": {"nr": 96, "ntheta": 96, "wall": WALL_FRACTION, "quadrature": QUADRATURE,
               "richardson": True},
+    "p2": {"nr": 40, "ntheta": 40, "wall": WALL_FRACTION, "quadrature": "vertex",
+           "element": "p2", "richardson": True},
 }
 #: The probe that locates the outer yield radius, the same for every preset (so that the
 #: presets refine one grid); half the wall fraction keeps its cells where r_y is.
@@ -168,6 +171,8 @@ def discretise(n: float, Bi: float, R: float, spec: dict, U: tuple[float, float]
     """
     ell = wall_layer(n, Bi)
     r = radii(spec["nr"], R, math.log1p(ell) / wall_fraction(spec["wall"], ell))
+    if spec.get("element") == "p2":
+        return conic_p2.build(r, np.linspace(0.0, np.pi, spec["ntheta"] + 1))
     if U[1] == 0.0:
         half = -(-spec["ntheta"] // 2)
         return build(r, np.linspace(0.0, 0.5 * np.pi, half + 1), FORE_AFT_QUADRATURE,
@@ -402,7 +407,9 @@ def _full(n: float, Bi: float, delta: float, resolution: str | int, tol: float |
             coarse.append(_run(n, Bi, U, R, {**spec, "nr": spec["nr"] // k,
                                              "ntheta": spec["ntheta"] // k}, tols))
         levels += coarse
-    refuted = refutation([fine, *coarse], n, Bi, U) if coarse else -math.inf
+    # the P2 levels are not nested (a coarse chord is not a union of fine ones)
+    refuted = (refutation([fine, *coarse], n, Bi, U) if coarse and fine.disc.E is None
+               else -math.inf)
     sol = _solution(n, Bi, delta, U, fine, coarse, R, spec, tols, refuted)
     sol.iterations = sum(lv.res.iterations for lv in levels)
     sol.grid["solves"] = len(levels)
@@ -506,7 +513,8 @@ def _solution(n: float, Bi: float, delta: float, U: tuple[float, float], fine: _
         seq = [fine, *coarse]
         (Fx_r, px, ex), (Fz_r, pz, ez) = (
             richardson(np.array([lv.res.F[k] for lv in seq])) for k in (0, 1))
-        defect = axial_defect(seq, n, Bi, delta, tols[0]) if axial_sheath(fine, n, Bi, U) else 0.0
+        defect = (axial_defect(seq, n, Bi, delta, tols[0])
+                  if fine.disc.E is None and axial_sheath(fine, n, Bi, U) else 0.0)
         Fz_r, ez = Fz_r - defect, ez + abs(defect)
         D = fine.D - (Fx_r - F[0]) * U[0] - (Fz_r - F[1]) * U[1]
         grid_extra = {"richardson_orders": [None if math.isinf(p) else p for p in (px, pz)],

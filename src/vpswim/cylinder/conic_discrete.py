@@ -71,6 +71,10 @@ class Discretisation:
     fore_aft
         The grid covers theta in [0, pi/2] of a fore-aft symmetric transverse flow
         (module doc); :func:`unfold` extends its fields to [0, pi].
+    E, Ec
+        Linear equality constraints E y + Ec U = 0 on the unknowns: None, since the
+        streamfunction makes the flow divergence-free exactly (the P2 element of
+        :mod:`~vpswim.cylinder.conic_p2` has them).
     """
 
     r: np.ndarray
@@ -83,6 +87,8 @@ class Discretisation:
     n_w: int
     unknowns: np.ndarray | None = None
     fore_aft: bool = False
+    E: sp.csr_matrix | None = None
+    Ec: np.ndarray | None = None
 
     @property
     def n_strain(self) -> int:

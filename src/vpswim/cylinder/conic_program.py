@@ -10,8 +10,10 @@ g_q = G y + C U are the strain rates (A5) at quadrature point q
   (t^2 <= s m, m^2 <= t for n = 1/2; t^2 <= m, m^2 <= s t for n = 2);
 * other n: Clarabel's power cone s^(1/(n+1)) >= |t| (less robust in 2D).
 
-The drag is F = -dJ*/dU, read off the duals z of the cone rows: by the envelope
-theorem dJ*/dU_k = -z . db/dU_k, so F_k = z . db/dU_k (A6).
+A discretisation with linear constraints E y + Ec U = 0 (the divergence rows of the P2
+element, :mod:`vpswim.cylinder.conic_p2`) adds them as a zero cone. The drag is
+F = -dJ*/dU, read off the duals z of the cone rows: by the envelope theorem
+dJ*/dU_k = -z . db/dU_k, so F_k = z . db/dU_k (A6), the zero cone's rows included.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from vpswim.cylinder.conic_discrete import Discretisation
+from vpswim.cylinder.conic_p2 import P2Discretisation
 
 
 @dataclass
@@ -110,9 +113,9 @@ def _stall_callback(limit: float, res_limit: float | None = None
     return stalled
 
 
-def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, float],
-                  tol: float, gap_tol: float | None = None, refine: bool | None = None
-                  ) -> ConicResult:
+def solve_program(disc: Discretisation | P2Discretisation, n: float, Bi: float,
+                  U: tuple[float, float], tol: float, gap_tol: float | None = None,
+                  refine: bool | None = None) -> ConicResult:
     """Build and solve the conic program; return the fields and dual forces.
 
     ``tol`` is Clarabel's relative feasibility and duality-gap tolerance; ``gap_tol``, if
@@ -180,6 +183,10 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
         A_parts.append(-_interleave(blocks, nq))
         b_parts.append(np.column_stack([0 * one, one, 0 * one]).ravel())
         cones += [clarabel.PowerConeT(1.0 / p)] * nq
+    if disc.E is not None:  # equality rows E y + Ec U = 0 (the P2 element's divergence)
+        A_parts.append(sp.hstack([disc.E, sp.csr_matrix((disc.E.shape[0], n_var - ny))]))
+        b_parts.append(-disc.Ec @ np.asarray(U))
+        cones.append(clarabel.ZeroConeT(disc.E.shape[0]))
     A = sp.vstack(A_parts).tocsc()
     b = np.concatenate(b_parts)
 
@@ -217,6 +224,8 @@ def solve_program(disc: Discretisation, n: float, Bi: float, U: tuple[float, flo
     zm = z[:A_main.shape[0]].reshape(nq, 1 + k)
     gvec = (G @ x[:ny] + disc.C @ np.asarray(U)).reshape(nq, k)
     F = z[:A_main.shape[0]] @ dbdU
+    if disc.E is not None:
+        F -= z[-disc.E.shape[0]:] @ disc.Ec
     obj, dobj = float(sol.obj_val), float(sol.obj_val_dual)
     return ConicResult(
         y=x[:ny], gammadot=np.linalg.norm(gvec, axis=1), tau=np.linalg.norm(zm[:, 1:], axis=1) / a,
