@@ -114,10 +114,10 @@ def test_swim_on_the_default_table_imports_neither_scipy_nor_xarray(tmp_path):
         (["cylinder", "--n", "nan", "--Bi", "8", "--delta", "0.1"],
          "--n must lie in [0.2, 3]; got nan"),
         (["cylinder", "--n", "1", "--Bi", "8", "--delta", "0.1", "--resolution", "100000"],
-         "--resolution must be one of coarse, default, paper or an integer in [4, 256]; "
+         "--resolution must be one of coarse, default, paper, p2 or an integer in [4, 256]; "
          "got '100000'"),
         (["cylinder", "--n", "1", "--Bi", "8", "--delta", "0.1", "--resolution", "4096"],
-         "--resolution must be one of coarse, default, paper or an integer in [4, 256]"),
+         "--resolution must be one of coarse, default, paper, p2 or an integer in [4, 256]"),
         (["cylinder", "--n", "1", "--Bi", "8", "--delta", "0.1", "--resolution", "fine"],
          "--resolution must be one of"),
         (["cylinder", "--n", "1", "--Bi", "8", "--delta", "0.1", "--tol", "nan"], "--tol"),

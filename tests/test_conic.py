@@ -359,7 +359,7 @@ def test_powerlaw_axial_limit() -> None:
 
 def test_presets_and_radii() -> None:
     """Presets are well formed; the radial grid clusters at the wall as asked."""
-    assert set(conic.PRESETS) == {"coarse", "default", "paper"}
+    assert set(conic.PRESETS) == {"coarse", "default", "paper", "p2"}
     r = conic.radii(32, 4.0, 0.01)
     assert r[0] == 1.0 and r[-1] == pytest.approx(4.0)
     assert 4096 * math.log(conic.radii(4096, 4.0, 0.01)[1]) == pytest.approx(0.01, rel=1e-2)
