@@ -9,11 +9,12 @@ solve's R, and ALG2 at ``--alg2`` presets, and prints F_x and F_z of each, their
 differences from the reference (``--reference``: the finest of ``--p2-grids``, or an ALG2
 preset), whether each meets the accuracy goal of ``error_bars.py`` and holds its own bar,
 and the CPU seconds; then per method the median and largest differences, the goal and bar
-counts, and the CPU ratio p2 / default. Written to results/benchmarks/p2_element.json::
+counts, and the CPU ratio p2 / default. Written to results/benchmarks/p2_element.json
+(p2_element_alg2_<preset>.json where the reference is ALG2)::
 
     python benchmarks/p2_element.py --n 1,2 --log2-bi 8,10,12 --jobs 2
-    python benchmarks/p2_element.py --n 1 --log2-bi 10 --p2-grids 40x80,80x80 \
-        --alg2 default,paper
+    python benchmarks/p2_element.py --n 1,2 --log2-bi 10 --alg2 paper \
+        --reference "alg2 paper"
 """
 
 from __future__ import annotations
@@ -141,8 +142,10 @@ def main(argv: list[str] | None = None) -> int:
     ratio = (sum(pt["p2"]["cpu"] for pt in points)
              / max(sum(pt["default"]["cpu"] for pt in points), 1e-300))
     print(f"CPU p2 / default: {ratio:.2f}")
-    write_result(__file__, {"reference": reference, "summary": summary,
-                            "cpu_ratio_p2_default": ratio, "points": points})
+    tag = "" if reference.startswith("p2") else "_" + reference.replace(" ", "_")
+    write_result(__file__.replace(".py", f"{tag}.py"),
+                 {"reference": reference, "summary": summary, "cpu_ratio_p2_default": ratio,
+                  "points": points})
     return 0
 
 
