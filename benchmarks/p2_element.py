@@ -10,14 +10,11 @@ differences from the reference (``--reference``: the finest of ``--p2-grids``, o
 preset), whether each meets the accuracy goal of ``error_bars.py`` and holds its own bar,
 and the CPU seconds; then per method the median and largest differences, the goal and bar
 counts, and the CPU ratio p2 / default. Written to results/benchmarks/p2_element.json
-(p2_element_alg2_<preset>.json where the reference is ALG2). With ``--divergence`` it
-compares instead the weights of div u in the P2 element's gdot (conic_p2.DIVERGENCE) on the
-preset's finest grid (p2_element_divergence.json)::
+(p2_element_alg2_<preset>.json where the reference is ALG2)::
 
     python benchmarks/p2_element.py --n 1,2 --log2-bi 8,10,12 --jobs 2
     python benchmarks/p2_element.py --n 1,2 --log2-bi 10 --alg2 paper \
         --reference "alg2 paper"
-    python benchmarks/p2_element.py --n 1,2 --log2-bi 10,12 --divergence 0,0.01,0.03,0.1
 """
 
 from __future__ import annotations
@@ -32,7 +29,7 @@ from _output import write_result
 from _sample import table_grid
 from error_bars import meets_goal
 
-from vpswim.cylinder import conic, conic_p2, solve_cylinder
+from vpswim.cylinder import conic, solve_cylinder
 
 
 def timed(fn, *args, **kwargs):
@@ -50,22 +47,7 @@ def plain_p2(n: float, Bi: float, delta: float, R: float, cells: str) -> dict:
     spec = {**conic.PRESETS["p2"], "nr": nr, "ntheta": ntheta}
     level = conic._run(n, Bi, U, R, spec, (conic.default_tol(n, delta), None, None))
     return {"Fx": float(level.res.F[0]), "Fz": float(level.res.F[1]), "inside": level.inside,
-            "status": level.res.status,
-            "energy_gap": abs(level.D + float(np.dot(level.res.F, U))) / level.D}
-
-
-def divergence_scan(task: tuple) -> dict:
-    """The ``p2`` preset's finest grid at one point for each weight of div u in gdot
-    (conic_p2.DIVERGENCE): forces, energy gap and status."""
-    n, Bi, delta, weights = task
-    R = solve_cylinder(n, Bi, delta, method="conic", resolution="p2").grid["R"]
-    cells = f"{conic.PRESETS['p2']['nr']}x{conic.PRESETS['p2']['ntheta']}"
-    out = {"n": n, "Bi": Bi, "delta": delta, "R": R, "weights": {}}
-    for eps in weights:
-        conic_p2.DIVERGENCE = eps
-        rec, cpu = timed(plain_p2, n, Bi, delta, R, cells)
-        out["weights"][eps] = {**rec, "cpu": cpu}
-    return out
+            "status": level.res.status}
 
 
 def solve_point(task: tuple) -> dict:
@@ -117,13 +99,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--alg2", default="default", help="ALG2 presets to solve ('' for none)")
     p.add_argument("--reference", default="",
                    help="method of the reference (default: the last of --p2-grids)")
-    p.add_argument("--divergence", default="",
-                   help="instead: weights of div u in gdot to compare (conic_p2.DIVERGENCE)")
     p.add_argument("--jobs", type=int, default=1)
     args = p.parse_args(argv)
     _, _, _, grid_delta = table_grid(args.config)
-    if args.divergence:
-        return scan_main(args, grid_delta)
     grids = [g for g in args.p2_grids.split(",") if g]
     alg2 = [a for a in args.alg2.split(",") if a]
     reference = args.reference or (f"p2 {grids[-1]}" if grids else f"alg2 {alg2[-1]}")
@@ -168,40 +146,6 @@ def main(argv: list[str] | None = None) -> int:
     write_result(__file__.replace(".py", f"{tag}.py"),
                  {"reference": reference, "summary": summary, "cpu_ratio_p2_default": ratio,
                   "points": points})
-    return 0
-
-
-def scan_main(args: argparse.Namespace, grid_delta: list[float]) -> int:
-    """--divergence: per point and weight, F's change from the smallest weight, the energy
-    gap and the CPU seconds; per weight the largest change and energy gap."""
-    weights = sorted(float(w) for w in args.divergence.split(","))
-    deltas = [d for d in grid_delta if args.min_delta < d < 0.5 * math.pi][::2]
-    tasks = [(float(n), 2.0 ** int(k), d, weights) for n in args.n.split(",")
-             for k in args.log2_bi.split(",") for d in deltas]
-    points = []
-    with multiprocessing.Pool(args.jobs) as pool:
-        for point in pool.imap(divergence_scan, tasks):
-            base = point["weights"][weights[0]]
-            row = f"{point['n']:4g} {point['Bi']:7.4g} {point['delta']:6.3f} |"
-            for eps, rec in point["weights"].items():
-                rec["dFx"] = abs(rec["Fx"] / base["Fx"] - 1.0)
-                rec["dFz"] = abs(rec["Fz"] / base["Fz"] - 1.0)
-                row += (f" {eps:g}: {rec['dFx']:.3%} {rec['dFz']:.3%} gap "
-                        f"{rec['energy_gap']:.1e} {rec['cpu']:.1f}s |")
-            print(row, flush=True)
-            points.append(point)
-    summary = {}
-    for eps in weights:
-        recs = [pt["weights"][eps] for pt in points]
-        summary[eps] = {"dF_max": max(max(r["dFx"], r["dFz"]) for r in recs),
-                        "energy_gap_max": max(r["energy_gap"] for r in recs),
-                        "above_gap_tol": sum(r["energy_gap"] > conic.GAP_TOL for r in recs)}
-        s = summary[eps]
-        print(f"weight {eps:g}: F moves by up to {s['dF_max']:.3%} from weight {weights[0]:g}; "
-              f"energy gap up to {s['energy_gap_max']:.1e}, above GAP_TOL at "
-              f"{s['above_gap_tol']} of {len(recs)}")
-    write_result(__file__.replace(".py", "_divergence.py"),
-                 {"weights": weights, "summary": summary, "points": points})
     return 0
 
 

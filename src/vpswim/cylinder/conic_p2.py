@@ -8,18 +8,14 @@ free in the Taylor–Hood sense: int q div u dA = 0 for every continuous piecewi
 (the rows ``E``, exact by the edge-midpoint rule). The strain rates (A5) are linear on each
 triangle; in Cartesian components
 
-    g = (d_x u_x - d_y u_y, d_y u_x + d_x u_y, d_x w, d_y w, eps div u),  gdot = |g|,
+    g = (d_x u_x - d_y u_y, d_y u_x + d_x u_y, d_x w, d_y w),  gdot = |g|,
 
-whose first four are the polar (g_rr, g_rtheta, g_rz, g_thetaz) of
-:mod:`~vpswim.cylinder.conic_discrete` rotated. The last, eps = DIVERGENCE, vanishes with
-div u in the continuous problem, but it makes a discrete plug (g = 0) rigid: without it a
-plug may dilate at no cost (zero deviatoric strain admits conformal motions), checked only by
-the weak rows E, and Clarabel's iterates stall above the energy-gap tolerance at n = 2.
-J = int [gdot^(n+1)/(n+1) + Bi gdot] dA is taken at the triangle's three vertices with
-weight area / 3 each (doubled for the mirror half theta in [-pi, 0]): for a convex
-integrand and linear g this bounds the exact integral from above. The wall r = 1 is the
-polygon through the nodes theta_j, on which the velocity is (U_x, 0, U_z); it vanishes on
-r = R, and u_y = 0 on the symmetry line y = 0.
+which is the polar (g_rr, g_rtheta, g_rz, g_thetaz) of
+:mod:`~vpswim.cylinder.conic_discrete` rotated, and J = int [gdot^(n+1)/(n+1) + Bi gdot] dA
+is taken at the triangle's three vertices with weight area / 3 each (doubled for the mirror
+half theta in [-pi, 0]): for a convex integrand and linear g this bounds the exact integral
+from above. The wall r = 1 is the polygon through the nodes theta_j, on which the velocity
+is (U_x, 0, U_z); it vanishes on r = R, and u_y = 0 on the symmetry line y = 0.
 
 Against the staggered grid of :mod:`~vpswim.cylinder.conic_discrete`, whose F_z near
 delta = pi/2 at large Bi converges slowly in theta, this element resolves F_z there on far
@@ -35,11 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-#: Strain-rate components per quadrature point (with div u: module doc).
-N_STRAIN = 5
-#: Weight of div u in gdot: the n = 2 solves certify (energy gap below conic.GAP_TOL with a
-#: margin) while F moves by < 0.1 % from eps -> 0 (benchmarks/p2_element.py --divergence).
-DIVERGENCE = 0.03
+#: Strain-rate components per quadrature point.
+N_STRAIN = 4
 #: Local midpoint nodes 3, 4, 5 of a triangle sit on the edges opposite vertices 0, 1, 2.
 _EDGES = ((1, 2), (2, 0), (0, 1))
 #: Barycentric coordinates of the vertices (the quadrature points) and of the edge
@@ -155,7 +148,7 @@ def build(r: np.ndarray, theta: np.ndarray) -> P2Discretisation:
 
     # Strain rates at the vertices: rows 4 q + c, q = 3 t + k.
     comps = (((0, 0, 1.0), (1, 1, -1.0)), ((0, 1, 1.0), (1, 0, 1.0)), ((2, 0, 1.0),),
-             ((2, 1, 1.0),), ((0, 0, DIVERGENCE), (1, 1, DIVERGENCE)))
+             ((2, 1, 1.0),))
     rows, cols, vals = [], [], []
     for k, l in enumerate(_VERTICES):
         grad = _gradients(grad_l, l)
